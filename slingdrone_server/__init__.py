@@ -1,0 +1,3 @@
+"""SlingDrone: a leashed quadrotor as a slingshot-style pointing device."""
+
+__version__ = "0.1.0"

@@ -1,0 +1,44 @@
+"""`slingdrone bench`: run every benchmark section and print (or --json) the figures."""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import json
+import sys
+
+from ..bench import SECTIONS
+
+HELP = "Run the benchmarks (ratios against baselines measured in the same run)."
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.add_argument("--quick", action="store_true", help="fewer repetitions (smoke run)")
+    p.add_argument("--only", nargs="+", metavar="SECTION", help=f"subset of {', '.join(SECTIONS)}")
+
+
+def run(args: argparse.Namespace) -> int:
+    wanted = args.only or list(SECTIONS)
+    unknown = sorted(set(wanted) - set(SECTIONS))
+    if unknown:
+        print(f"slingdrone bench: unknown section(s) {unknown}; have {list(SECTIONS)}", file=sys.stderr)
+        return 2
+    results: dict[str, object] = {}
+    for name in wanted:
+        try:
+            module = importlib.import_module(f"slingdrone_server.bench.{name}")
+        except ModuleNotFoundError as exc:
+            if exc.name != f"slingdrone_server.bench.{name}":
+                raise
+            continue
+        if not args.json:
+            print(f"[{name}] running…", file=sys.stderr, flush=True)
+        result = module.run(quick=args.quick)
+        results[name] = result
+        if not args.json:
+            for line in module.describe(result):
+                print(f"  {line}")
+    if args.json:
+        print(json.dumps(results, indent=2))
+    return 0

@@ -1,0 +1,1 @@
+"""Drone links: interchangeable backends behind :class:`~.base.DroneLink`."""

@@ -1,0 +1,46 @@
+"""The one interface every vehicle backend implements (sim, cflib, pymavlink).
+
+Anchor: crazyswarm2's interchangeable backends, but as a typed Protocol and with an explicit
+registry instead of importlib-by-class-name. Drivers are imported lazily so that a missing
+optional driver only breaks the backend that needs it.
+"""
+
+from __future__ import annotations
+
+import importlib
+from collections.abc import AsyncIterator
+from typing import Protocol
+
+from ..core.vehicle import DroneCommand, Telemetry
+from ..errors import ConfigError
+
+
+class DroneLink(Protocol):
+    def telemetry(self) -> AsyncIterator[Telemetry]:
+        """Telemetry samples as they arrive; ends (or raises LinkLost) when the link dies."""
+        ...
+
+    async def connect(self) -> None: ...
+
+    async def send(self, cmd: DroneCommand) -> None:
+        """Send one command; raises CommandRejected/LinkLost. EmergencyStop never raises."""
+        ...
+
+    async def close(self) -> None: ...
+
+
+# name -> "module:factory"; each factory takes (config: SlingDroneConfig, **kwargs) -> DroneLink
+LINKS: dict[str, str] = {
+    "sim": "slingdrone_server.drones.sim:make_link",
+    "crazyflie": "slingdrone_server.drones.crazyflie:make_link",
+    "mavlink": "slingdrone_server.drones.mavlink:make_link",
+}
+
+
+def make_link(kind: str, config: object, **kwargs: object) -> DroneLink:
+    try:
+        target = LINKS[kind]
+    except KeyError:
+        raise ConfigError(f"drone.link = {kind!r}: choose one of {sorted(LINKS)}") from None
+    module_name, factory = target.split(":")
+    return getattr(importlib.import_module(module_name), factory)(config, **kwargs)

@@ -1,0 +1,1 @@
+"""Motion capture: pure codecs plus asyncio receivers behind :class:`~.base.MocapSource`."""

@@ -1,0 +1,45 @@
+"""The one interface every mocap source implements (Vicon UDP, NatNet, libmotioncapture)."""
+
+from __future__ import annotations
+
+from collections.abc import AsyncIterator
+from dataclasses import dataclass, field
+from typing import Protocol
+
+from ..core.geometry import Pose
+
+
+@dataclass(frozen=True, slots=True)
+class MocapFrame:
+    """One decoded mocap frame: arrival time, the system's frame number and the bodies seen.
+
+    Bodies that are untracked in this frame (occluded, all-zero pose) are absent.
+    """
+
+    t_s: float
+    frame_number: int
+    bodies: dict[str, Pose] = field(default_factory=dict)
+
+
+@dataclass(slots=True)
+class ReceiverStats:
+    """Counters a receiver keeps so drops are visible, never silent."""
+
+    datagrams: int = 0
+    frames: int = 0
+    malformed: int = 0
+    unknown_sender: int = 0
+    oversize: int = 0
+
+    @property
+    def dropped(self) -> int:
+        return self.malformed + self.unknown_sender + self.oversize
+
+
+class MocapSource(Protocol):
+    def frames(self) -> AsyncIterator[MocapFrame]: ...
+
+    @property
+    def stats(self) -> ReceiverStats: ...
+
+    async def close(self) -> None: ...

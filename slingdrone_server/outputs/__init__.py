@@ -1,0 +1,1 @@
+"""Outputs: viewer (viser), feed (rosbridge v2 JSON WebSocket), recorder (MCAP)."""
