@@ -35,6 +35,7 @@ class ArenaConfig:
     min_m: Vec3 = (-2.5, -2.5, 0.0)
     max_m: Vec3 = (2.5, 2.5, 5.0)
     geofence_margin_m: float = _num(0.2, 0.0, 2.0)
+    geofence_floor_m: float = _num(0.08, 0.0, 2.0)
 
 
 @dataclass(frozen=True, slots=True)
@@ -88,7 +89,7 @@ class PidConfig:
 class MocapConfig:
     kind: str = _choice("vicon", "vicon", "natnet", "motioncapture")
     host: str = "127.0.0.1"
-    port: int = _num(51001, 1, 65535)
+    port: int = _num(51001, 0, 65535)  # 0 = any free port (simulator, tests)
     rate_hz: float = _num(100.0, 1.0, 2000.0)
     drone_body: str = "drone"
     hand_body: str = "hand"
@@ -111,6 +112,9 @@ class DroneConfig:
     takeoff_duration_s: float = _num(2.0, 0.1, 30.0)
     land_duration_s: float = _num(2.0, 0.1, 30.0)
     telemetry_rate_hz: float = _num(100.0, 0.5, 1000.0)
+    link_timeout_s: float = _num(1.0, 0.05, 60.0)
+    connect_timeout_s: float = _num(20.0, 0.5, 300.0)
+    grip_param: str = "gripper.closed"
 
 
 @dataclass(frozen=True, slots=True)
@@ -210,16 +214,17 @@ def from_dict(raw: dict[str, Any], source: str = "<dict>") -> SlingDroneConfig:
     return _build(SlingDroneConfig, raw, source, "")
 
 
-def replace(config: Any, dotted: str, value: Any, source: str = "<override>") -> Any:
+def replace(config: Any, dotted: str, value: Any, source: str = "<override>", _prefix: str = "") -> Any:
     """Return ``config`` with one dotted key changed, validated like a file value."""
     head, _, rest = dotted.partition(".")
     names = {f.name: f for f in dataclasses.fields(config)}
     if head not in names:
-        raise ConfigError(f"{source}: unknown key {dotted!r}")
+        raise ConfigError(f"{source}: unknown key {_prefix + dotted!r}")
     if rest:
-        value = replace(getattr(config, head), rest, value, source)
+        value = replace(getattr(config, head), rest, value, source, f"{_prefix}{head}.")
     else:
-        value = _coerce(names[head], typing.get_type_hints(type(config))[head], value, source, dotted)
+        hint = typing.get_type_hints(type(config))[head]
+        value = _coerce(names[head], hint, value, source, _prefix + head)
     return dataclasses.replace(config, **{head: value})
 
 

@@ -13,6 +13,10 @@ class MalformedDatagram(SlingDroneError):
     """A mocap or link datagram could not be decoded; receivers count and drop it."""
 
 
+class MalformedFeedMessage(SlingDroneError):
+    """A feed client sent a rosbridge frame we cannot act on; it gets a status error."""
+
+
 class LinkError(SlingDroneError):
     """Talking to the vehicle failed."""
 

@@ -56,8 +56,12 @@ def quat_from_euler_xyz(roll_rad: float, pitch_rad: float, yaw_rad: float) -> Qu
 def euler_xyz_from_quat(q: Quat) -> Vec3:
     """Inverse of :func:`quat_from_euler_xyz`: (roll, pitch, yaw) in radians."""
     x, y, z, w = q
+    sin_pitch = 2 * (w * y - z * x)
+    if abs(sin_pitch) >= 1 - 1e-12:  # gimbal lock: only roll ∓ yaw is defined, so yaw = 0
+        sign = 1.0 if sin_pitch > 0 else -1.0
+        return (math.atan2(sign * 2 * (x * y - z * w), sign * 2 * (x * z + y * w)), sign * math.pi / 2, 0.0)
     roll = math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
-    pitch = math.asin(max(-1.0, min(1.0, 2 * (w * y - z * x))))
+    pitch = math.asin(sin_pitch)
     yaw = math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
     return (roll, pitch, yaw)
 

@@ -30,10 +30,14 @@ class ReceiverStats:
     malformed: int = 0
     unknown_sender: int = 0
     oversize: int = 0
+    stale: int = 0  # frame number not newer than the last one (duplicate or reordered)
+    control: int = 0  # valid messages that carry no frame (NatNet SERVERINFO, MODELDEF, ...)
+    queue_overflow: int = 0  # decoded frames a slow consumer lost (oldest evicted); not in dropped
 
     @property
     def dropped(self) -> int:
-        return self.malformed + self.unknown_sender + self.oversize
+        """Datagrams that yielded nothing: datagrams == frames + control + dropped."""
+        return self.malformed + self.unknown_sender + self.oversize + self.stale
 
 
 class MocapSource(Protocol):

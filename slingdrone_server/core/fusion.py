@@ -1,0 +1,191 @@
+"""Per-body state from raw mocap poses: latest pose, filtered velocity, rate and age.
+
+Velocity is the least-squares slope of position over a short time window (default 50 ms,
+about 5 samples at 100 Hz). Why a windowed fit rather than an alpha-beta filter:
+
+- it uses each sample's real timestamp, so dropped frames and arrival jitter (the daemon
+  stamps frames on arrival) only change the weights, never bias the estimate;
+- its lag is fixed and easy to state (half the window, 25 ms) and it forgets old data
+  completely after one window, so a release shows up in the speed within ~2 samples;
+- it has no state to diverge or tune beyond one number, and is bit-for-bit deterministic.
+
+Rejected samples are counted, never raised: non-finite poses, duplicates (same timestamp or
+same frame number) and out-of-order samples (older timestamp or older frame number).
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from dataclasses import dataclass
+
+from .geometry import Pose, Vec3
+
+ZERO_VEC: Vec3 = (0.0, 0.0, 0.0)
+# A frame number this far below the last one is a source restart, not a reordered datagram.
+FRAME_RESTART_GAP = 10_000
+
+
+@dataclass(slots=True)
+class TrackerStats:
+    """What happened to the samples fed to one tracker (mutable counters)."""
+
+    accepted: int = 0
+    nonfinite: int = 0
+    duplicate: int = 0
+    out_of_order: int = 0
+
+    @property
+    def rejected(self) -> int:
+        return self.nonfinite + self.duplicate + self.out_of_order
+
+
+@dataclass(frozen=True, slots=True)
+class _Sample:
+    t_s: float
+    position_m: Vec3
+
+
+def least_squares_velocity(samples: list[_Sample]) -> Vec3:
+    """Slope of position against time, per axis (needs ≥ 2 distinct timestamps)."""
+    n = len(samples)
+    t_mean = sum(s.t_s for s in samples) / n
+    dts = [s.t_s - t_mean for s in samples]
+    denom = sum(dt * dt for dt in dts)
+    if denom <= 0.0:
+        return ZERO_VEC
+    out = []
+    for axis in range(3):
+        mean = sum(s.position_m[axis] for s in samples) / n
+        out.append(sum(dt * (s.position_m[axis] - mean) for dt, s in zip(dts, samples)) / denom)
+    return (out[0], out[1], out[2])
+
+
+class BodyTracker:
+    """One rigid body's filtered state; feed it every mocap sample of that body."""
+
+    def __init__(
+        self, window_s: float = 0.05, max_gap_s: float = 0.25, rate_window_s: float = 1.0
+    ) -> None:
+        self.window_s = window_s
+        self.max_gap_s = max_gap_s  # a longer gap restarts the velocity estimate
+        self.rate_window_s = rate_window_s
+        self.stats = TrackerStats()
+        self._window: deque[_Sample] = deque()
+        self._times: deque[float] = deque()
+        self._pose: Pose | None = None
+        self._last_t_s = -math.inf
+        self._last_frame: int | None = None
+        self._velocity_mps: Vec3 = ZERO_VEC
+        self._velocity_valid = False
+
+    def update(self, t_s: float, pose: Pose, frame_number: int | None = None) -> bool:
+        """Take one sample; False (and counted) when it was rejected."""
+        if not (math.isfinite(t_s) and pose.is_finite()):
+            self.stats.nonfinite += 1
+            return False
+        if not self._accept_order(t_s, frame_number):
+            return False
+        if t_s - self._last_t_s > self.max_gap_s:
+            self._window.clear()
+        self._last_t_s = t_s
+        self._last_frame = frame_number if frame_number is not None else self._last_frame
+        self._pose = pose
+        self._window.append(_Sample(t_s, pose.position_m))
+        self._times.append(t_s)
+        self._trim()
+        self._velocity_mps, self._velocity_valid = self._estimate()
+        self.stats.accepted += 1
+        return True
+
+    def _accept_order(self, t_s: float, frame_number: int | None) -> bool:
+        if t_s == self._last_t_s or (
+            frame_number is not None and frame_number == self._last_frame
+        ):
+            self.stats.duplicate += 1
+            return False
+        older_frame = (
+            frame_number is not None
+            and self._last_frame is not None
+            and 0 < self._last_frame - frame_number < FRAME_RESTART_GAP
+        )
+        if t_s < self._last_t_s or older_frame:
+            self.stats.out_of_order += 1
+            return False
+        return True
+
+    def _trim(self) -> None:
+        # Keep one sample older than the window: the 2-sample fallback after dropped frames.
+        while len(self._window) > 2 and self._window[1].t_s < self._last_t_s - self.window_s:
+            self._window.popleft()
+        while self._times and self._times[0] < self._last_t_s - self.rate_window_s:
+            self._times.popleft()
+
+    def _estimate(self) -> tuple[Vec3, bool]:
+        start = self._last_t_s - self.window_s
+        recent = [s for s in self._window if s.t_s >= start]
+        if len(recent) < 2:
+            recent = list(self._window)[-2:]
+        if len(recent) < 2:
+            return ZERO_VEC, False
+        return least_squares_velocity(recent), True
+
+    @property
+    def pose(self) -> Pose | None:
+        return self._pose
+
+    @property
+    def last_t_s(self) -> float:
+        """Timestamp of the newest accepted sample (-inf before the first)."""
+        return self._last_t_s
+
+    @property
+    def velocity_mps(self) -> Vec3:
+        """Filtered velocity; (0, 0, 0) until two samples within ``max_gap_s`` arrived."""
+        return self._velocity_mps
+
+    @property
+    def velocity_valid(self) -> bool:
+        return self._velocity_valid
+
+    def age_s(self, now_t_s: float) -> float:
+        """How old the newest sample is at ``now_t_s`` (inf before the first, never < 0)."""
+        return max(0.0, now_t_s - self._last_t_s)
+
+    def rate_hz(self, now_t_s: float) -> float:
+        """Samples per second over the last ``rate_window_s``; decays to 0 when they stop."""
+        lo = now_t_s - self.rate_window_s
+        times = [t for t in self._times if lo < t <= now_t_s]
+        if len(times) < 2:
+            return 0.0
+        span_s = now_t_s - times[0]
+        return (len(times) - 1) / span_s if span_s > 0.0 else 0.0
+
+
+class Fusion:
+    """Trackers by body name, created on first sight (insertion order is deterministic)."""
+
+    def __init__(self, window_s: float = 0.05, max_gap_s: float = 0.25) -> None:
+        self.window_s = window_s
+        self.max_gap_s = max_gap_s
+        self._trackers: dict[str, BodyTracker] = {}
+
+    def update(self, t_s: float, name: str, pose: Pose, frame_number: int | None = None) -> bool:
+        tracker = self._trackers.get(name)
+        if tracker is None:
+            tracker = self._trackers[name] = BodyTracker(self.window_s, self.max_gap_s)
+        return tracker.update(t_s, pose, frame_number)
+
+    def get(self, name: str) -> BodyTracker | None:
+        return self._trackers.get(name)
+
+    def pose(self, name: str) -> Pose | None:
+        tracker = self._trackers.get(name)
+        return tracker.pose if tracker is not None else None
+
+    def names(self) -> list[str]:
+        return list(self._trackers)
+
+    def rejected(self) -> int:
+        """Samples dropped over all bodies (for health counters)."""
+        return sum(t.stats.rejected for t in self._trackers.values())

@@ -1,0 +1,103 @@
+"""Pure safety checks: tilt e-stop, geofence, staleness, low battery.
+
+Each check returns a :class:`Check` that is truthy when the rule fires and carries the
+sentence a person reads in the viewer, the feed and the recording.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from ..config import ArenaConfig
+from .geometry import Box, Quat, Vec3, tilt_rad
+
+
+@dataclass(frozen=True, slots=True)
+class Check:
+    """A rule's verdict: ``triggered`` (also the truth value) and why."""
+
+    triggered: bool
+    reason: str = ""
+
+    def __bool__(self) -> bool:
+        return self.triggered
+
+
+@dataclass(frozen=True, slots=True)
+class Clipped:
+    """A point moved into the geofence; ``clipped`` says whether it had to move."""
+
+    position_m: Vec3
+    clipped: bool
+    reason: str = ""
+
+
+def tilt_exceeded(orientation: Quat, limit_rad: float) -> Check:
+    """One sample is enough: the body's Z axis is more than ``limit_rad`` from world Z.
+
+    The tilt angle covers roll, pitch and any mix of the two. A non-finite or zero
+    quaternion is unknown, not a tilt (the caller counts it as a bad sample).
+    """
+    if not all(math.isfinite(v) for v in orientation):
+        return Check(False, "orientation not finite")
+    n = math.sqrt(sum(v * v for v in orientation))
+    if n < 1e-9:
+        return Check(False, "orientation is a zero quaternion")
+    x, y, z, w = (v / n for v in orientation)
+    angle = tilt_rad((x, y, z, w))
+    if angle > limit_rad:
+        return Check(True, f"tilt {angle:.2f} rad > limit {limit_rad:.2f} rad")
+    return Check(False, f"tilt {angle:.2f} rad")
+
+
+def geofence(arena: ArenaConfig) -> Box:
+    """The arena with walls and ceiling moved in by the margin, floor at ``geofence_floor_m``.
+
+    The floor is separate from the wall margin because the gripper must get down to objects
+    lying on the floor. An axis the margin would invert collapses to its mid-point.
+    """
+    m = arena.geofence_margin_m
+    lo = (arena.min_m[0] + m, arena.min_m[1] + m, arena.min_m[2] + arena.geofence_floor_m)
+    hi = (arena.max_m[0] - m, arena.max_m[1] - m, arena.max_m[2] - m)
+    lo_out, hi_out = [], []
+    for a, b in zip(lo, hi):
+        mid = (a + b) / 2
+        lo_out.append(a if a <= b else mid)
+        hi_out.append(b if a <= b else mid)
+    return Box("geofence", (lo_out[0], lo_out[1], lo_out[2]), (hi_out[0], hi_out[1], hi_out[2]))
+
+
+def arena_box(arena: ArenaConfig) -> Box:
+    """The full arena (trajectories end where they leave it)."""
+    return Box("arena", arena.min_m, arena.max_m)
+
+
+def clip_to_geofence(position_m: Vec3, fence: Box) -> Clipped:
+    """Clamp a set-point into the fence, saying which axes moved (and from where)."""
+    out = fence.clamp(position_m)
+    moved = [
+        f"{axis} {a:.3f}→{b:.3f}" for axis, a, b in zip("xyz", position_m, out) if a != b
+    ]
+    if not moved:
+        return Clipped(out, False)
+    return Clipped(out, True, "geofence clipped " + ", ".join(moved))
+
+
+def is_stale(last_t_s: float | None, now_t_s: float, limit_s: float, what: str = "data") -> Check:
+    """Older than ``limit_s`` at ``now_t_s`` (never received counts as stale)."""
+    if last_t_s is None or not math.isfinite(last_t_s):
+        return Check(True, f"{what}: never received")
+    age_s = now_t_s - last_t_s
+    if age_s > limit_s:
+        return Check(True, f"{what} stale: {age_s:.2f} s old > {limit_s:.2f} s")
+    return Check(False, f"{what} {max(age_s, 0.0):.3f} s old")
+
+
+def battery_low(voltage_v: float, limit_v: float) -> Check:
+    """Below ``limit_v``; NaN means the link does not report it: unknown, so not low."""
+    if not math.isfinite(voltage_v):
+        return Check(False, "battery unknown")
+    if voltage_v < limit_v:
+        return Check(True, f"battery low: {voltage_v:.2f} V < {limit_v:.2f} V")
+    return Check(False, f"battery {voltage_v:.2f} V")

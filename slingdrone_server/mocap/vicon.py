@@ -1,0 +1,129 @@
+"""Vicon Tracker UDP object stream: a pure codec (bytes <-> poses), no sockets.
+
+Wire format (little-endian, packed; PROTOCOLS.md)::
+
+    u32 FrameNumber, u8 ItemsInBlock, then per item: u8 ItemID, u16 ItemDataSize, data.
+    Object item (ItemID 0, 72 bytes): char Name[24] (NUL-padded),
+    f64 TransX, TransY, TransZ (mm), f64 RotX, RotY, RotZ (rad).
+
+Conventions, applied here and nowhere else:
+
+- millimetres -> metres; Vicon is already Z-up, so axes are kept.
+- (RotX, RotY, RotZ) are read as Euler "XYZ" in the sense of
+  :func:`~slingdrone_server.core.geometry.quat_from_euler_xyz`: R = Rz(RotZ)·Ry(RotY)·Rx(RotX),
+  i.e. rotate about the fixed world X, then Y, then Z. Some public clients read the same
+  triple as intrinsic X-Y-Z (R = Rx·Ry·Rz); the two agree when at most one angle is non-zero
+  and to first order for a near-level body. Encode uses the exact inverse, so sim and replay
+  are self-consistent; confirm against a real Tracker capture before trusting large tilts.
+- An all-zero item (position and angles) means "untracked": it is omitted from the result.
+- Bytes after the last item are padding (Tracker pads to 256/512/1024 B) and are ignored;
+  bytes after the NUL inside a name field are ignored too (servers reuse buffers).
+"""
+
+from __future__ import annotations
+
+import math
+import struct
+from collections.abc import Mapping
+
+from ..core.geometry import Pose, euler_xyz_from_quat, quat_from_euler_xyz
+from ..errors import MalformedDatagram
+
+_HEADER = struct.Struct("<IB")  # FrameNumber, ItemsInBlock
+_ITEM_HEADER = struct.Struct("<BH")  # ItemID, ItemDataSize
+_OBJECT = struct.Struct("<24s6d")  # Name, TransXYZ (mm), RotXYZ (rad)
+
+OBJECT_ITEM_ID = 0
+NAME_BYTES = 24
+ITEM_BYTES = _ITEM_HEADER.size + _OBJECT.size  # 75
+TRACKER_PAD_SIZES: tuple[int, ...] = (256, 512, 1024)  # 3, 6 and 13 objects
+
+
+def tracker_pad_size(n_objects: int) -> int | None:
+    """The datagram size Tracker would use for ``n_objects`` (None if none fits)."""
+    needed = _HEADER.size + n_objects * ITEM_BYTES
+    return next((size for size in TRACKER_PAD_SIZES if size >= needed), None)
+
+
+def decode(datagram: bytes) -> tuple[int, dict[str, Pose]]:
+    """Decode one datagram into (frame_number, {name: Pose in metres, world Z-up}).
+
+    Raises MalformedDatagram on anything truncated, inconsistent or non-finite.
+    """
+    if len(datagram) < _HEADER.size:
+        raise MalformedDatagram(f"vicon datagram of {len(datagram)} B is shorter than its header")
+    frame_number, n_items = _HEADER.unpack_from(datagram, 0)
+    offset = _HEADER.size
+    bodies: dict[str, Pose] = {}
+    seen: set[str] = set()
+    for index in range(n_items):
+        if offset + _ITEM_HEADER.size > len(datagram):
+            raise MalformedDatagram(f"vicon item {index}/{n_items} header past the end")
+        item_id, size = _ITEM_HEADER.unpack_from(datagram, offset)
+        offset += _ITEM_HEADER.size
+        if offset + size > len(datagram):
+            raise MalformedDatagram(f"vicon item {index} of {size} B runs past the end")
+        if item_id == OBJECT_ITEM_ID:
+            if size != _OBJECT.size:
+                raise MalformedDatagram(f"vicon object item {index} has size {size}, not 72")
+            name, pose = _decode_object(datagram, offset)
+            if name in seen:
+                raise MalformedDatagram(f"vicon object {name!r} appears twice in one frame")
+            seen.add(name)
+            if pose is not None:
+                bodies[name] = pose
+        offset += size  # other item types are skipped by their declared size
+    return frame_number, bodies
+
+
+def _decode_object(datagram: bytes, offset: int) -> tuple[str, Pose | None]:
+    raw_name, x, y, z, rx, ry, rz = _OBJECT.unpack_from(datagram, offset)
+    try:
+        name = raw_name.split(b"\0", 1)[0].decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise MalformedDatagram(f"vicon object name {raw_name!r} is not UTF-8") from exc
+    if not name:
+        raise MalformedDatagram("vicon object with an empty name")
+    values = (x, y, z, rx, ry, rz)
+    if not all(math.isfinite(v) for v in values):
+        raise MalformedDatagram(f"vicon object {name!r} has a non-finite value: {values}")
+    if not any(values):
+        return name, None  # all-zero pose: untracked this frame
+    position_m = (x / 1000.0, y / 1000.0, z / 1000.0)
+    return name, Pose(position_m, quat_from_euler_xyz(rx, ry, rz))
+
+
+def encode(frame_number: int, bodies: Mapping[str, Pose | None], pad_to: int | None = None) -> bytes:
+    """Encode a datagram as Tracker sends it; a ``None`` pose is sent as untracked (zeros).
+
+    ``pad_to`` zero-pads to a fixed size (see :func:`tracker_pad_size`). Raises ValueError for
+    a frame number outside u32, more than 255 bodies, a name that is empty, contains NUL or
+    is longer than 24 UTF-8 bytes, a non-finite pose, or a datagram larger than ``pad_to``.
+    """
+    if not 0 <= frame_number <= 0xFFFFFFFF:
+        raise ValueError(f"vicon frame number {frame_number} does not fit in u32")
+    if len(bodies) > 255:
+        raise ValueError(f"vicon carries at most 255 items per datagram, got {len(bodies)}")
+    parts = [_HEADER.pack(frame_number, len(bodies))]
+    for name, pose in bodies.items():
+        parts.append(_ITEM_HEADER.pack(OBJECT_ITEM_ID, _OBJECT.size))
+        parts.append(_encode_object(name, pose))
+    datagram = b"".join(parts)
+    if pad_to is not None:
+        if len(datagram) > pad_to:
+            raise ValueError(f"{len(bodies)} vicon objects need {len(datagram)} B > pad_to={pad_to}")
+        datagram += bytes(pad_to - len(datagram))
+    return datagram
+
+
+def _encode_object(name: str, pose: Pose | None) -> bytes:
+    raw_name = name.encode("utf-8")
+    if not raw_name or len(raw_name) > NAME_BYTES or b"\0" in raw_name:
+        raise ValueError(f"vicon object name {name!r} must be 1-{NAME_BYTES} UTF-8 bytes, no NUL")
+    if pose is None:
+        return _OBJECT.pack(raw_name, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+    if not pose.is_finite():
+        raise ValueError(f"vicon object {name!r} has a non-finite pose {pose}")
+    x, y, z = (v * 1000.0 for v in pose.position_m)
+    rx, ry, rz = euler_xyz_from_quat(pose.orientation)
+    return _OBJECT.pack(raw_name, x, y, z, rx, ry, rz)

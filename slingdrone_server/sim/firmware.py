@@ -1,0 +1,160 @@
+"""Executes DroneCommands like the Crazyflie's high-level commander, for the simulated drone.
+
+Takeoff, goto and land are smooth (septic) moves; HoverAt jumps the set-point (a position
+set-point, like ``cmd_position``); FlyTrajectory plays the uploaded FlightPlan with position,
+velocity and acceleration feed-forward. EmergencyStop cuts the motors and stays latched:
+every motion command is refused until a new TakeOff (the operator resets the core first).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Protocol
+
+from ..core import flightplan
+from ..core.geometry import Vec3, is_finite, scale
+from ..core.vehicle import (
+    DroneCommand,
+    EmergencyStop,
+    ExternalPose,
+    FlightPlan,
+    FlyTrajectory,
+    GoTo,
+    Grip,
+    HoverAt,
+    Land,
+    Stop,
+    TakeOff,
+)
+from ..errors import CommandRejected
+from .profile import ZERO, SmoothMove
+from .quad import Demand
+from .world import World
+
+LAND_SETTLE_S = 0.3  # after the descent, motors idle this long on the floor, then stop
+FLOOR_Z_M = 0.0
+
+
+class _Motion(Protocol):
+    def at(self, t_s: float) -> tuple[Vec3, Vec3, Vec3]: ...
+
+
+@dataclass(frozen=True, slots=True)
+class _Hold:
+    position_m: Vec3
+
+    def at(self, t_s: float) -> tuple[Vec3, Vec3, Vec3]:
+        return self.position_m, ZERO, ZERO
+
+
+@dataclass(frozen=True, slots=True)
+class _PlayPlan:
+    plan: FlightPlan
+    t0_s: float
+    time_scale: float
+
+    def at(self, t_s: float) -> tuple[Vec3, Vec3, Vec3]:
+        local_s = min(max(0.0, (t_s - self.t0_s) / self.time_scale), self.plan.duration_s)
+        position_m, velocity_mps, accel_mps2 = flightplan.evaluate(self.plan, local_s)
+        if local_s >= self.plan.duration_s:
+            return position_m, ZERO, ZERO  # the commander holds the last point
+        return (
+            position_m,
+            scale(velocity_mps, 1.0 / self.time_scale),
+            scale(accel_mps2, 1.0 / self.time_scale**2),
+        )
+
+
+def _check(cmd: DroneCommand) -> None:
+    """Refuse what a real vehicle would refuse: non-finite values, non-positive durations."""
+    numbers: tuple[float, ...] = ()
+    positive: tuple[float, ...] = ()
+    if isinstance(cmd, TakeOff):
+        numbers, positive = (cmd.height_m,), (cmd.duration_s,)
+    elif isinstance(cmd, Land):
+        positive = (cmd.duration_s,)
+    elif isinstance(cmd, (HoverAt, GoTo)):
+        numbers = (*cmd.position_m, cmd.yaw_rad)
+        positive = (cmd.duration_s,) if isinstance(cmd, GoTo) else ()
+    elif isinstance(cmd, FlyTrajectory):
+        if not cmd.plan.pieces:
+            raise CommandRejected("FlyTrajectory with an empty plan")
+        numbers = (*cmd.plan.start_m, *(p.duration_s for p in cmd.plan.pieces))
+        numbers += tuple(c for p in cmd.plan.pieces for c in (*p.x, *p.y, *p.z))
+        positive = (cmd.time_scale,)
+    if not is_finite(numbers + positive) or any(v <= 0.0 for v in positive):
+        raise CommandRejected(f"{type(cmd).__name__}: non-finite or non-positive value in {cmd}")
+
+
+class SimFirmware:
+    """``apply(t_s, cmd)`` changes what the vehicle does; ``setpoint(t_s)`` says what that is."""
+
+    def __init__(self, world: World) -> None:
+        self._world = world
+        self._motors_on = False
+        self._latched = False
+        self._motion: _Motion = _Hold(world.drone_position_m)
+        self._hold_integral = False
+        self._grip_closed = False
+        self._motors_off_at_s = math.inf
+
+    @property
+    def estop_latched(self) -> bool:
+        return self._latched
+
+    def apply(self, t_s: float, cmd: DroneCommand) -> None:
+        """Execute ``cmd`` from ``t_s`` on; raises CommandRejected (never for EmergencyStop)."""
+        if isinstance(cmd, EmergencyStop):
+            self._motors_on, self._latched = False, True
+            self._motion = _Hold(self._world.drone_position_m)
+            return
+        if isinstance(cmd, ExternalPose):
+            return  # the simulated estimator already knows the true state
+        _check(cmd)
+        if isinstance(cmd, Grip):
+            self._grip_closed = cmd.closed
+        elif isinstance(cmd, Stop):
+            self._motors_on, self._motors_off_at_s = False, math.inf
+        elif isinstance(cmd, TakeOff):
+            self._takeoff(t_s, cmd)
+        elif self._latched:
+            raise CommandRejected(f"{type(cmd).__name__} refused: emergency stop latched")
+        else:
+            self._fly(t_s, cmd)
+
+    def _takeoff(self, t_s: float, cmd: TakeOff) -> None:
+        x, y, z = start = self._world.drone_position_m
+        self._latched, self._motors_on, self._hold_integral = False, True, False
+        self._motors_off_at_s = math.inf
+        self._motion = SmoothMove(start, (x, y, cmd.height_m), t_s, cmd.duration_s)
+
+    def _fly(self, t_s: float, cmd: Land | HoverAt | GoTo | FlyTrajectory) -> None:
+        here_m = self._current_setpoint_m(t_s)
+        if isinstance(cmd, Land):
+            if not self._motors_on:
+                return
+            self._motion = SmoothMove(here_m, (here_m[0], here_m[1], FLOOR_Z_M), t_s, cmd.duration_s)
+            self._motors_off_at_s = t_s + cmd.duration_s + LAND_SETTLE_S
+            self._hold_integral = False
+            return
+        self._motors_on, self._motors_off_at_s = True, math.inf
+        self._hold_integral = isinstance(cmd, HoverAt) and cmd.reset_integral
+        if isinstance(cmd, HoverAt):
+            self._motion = _Hold(cmd.position_m)
+        elif isinstance(cmd, GoTo):
+            self._motion = SmoothMove(here_m, cmd.position_m, t_s, cmd.duration_s)
+        else:
+            self._motion = _PlayPlan(cmd.plan, t_s, cmd.time_scale)
+
+    def _current_setpoint_m(self, t_s: float) -> Vec3:
+        return self._motion.at(t_s)[0] if self._motors_on else self._world.drone_position_m
+
+    def setpoint(self, t_s: float) -> Demand:
+        """What the vehicle is asked to do at ``t_s`` (call with non-decreasing times)."""
+        if t_s >= self._motors_off_at_s:
+            self._motors_on, self._motors_off_at_s = False, math.inf
+        if not self._motors_on:
+            return Demand(False, self._world.drone_position_m, grip_closed=self._grip_closed)
+        position_m, velocity_mps, accel_mps2 = self._motion.at(t_s)
+        return Demand(True, position_m, velocity_mps, accel_mps2, self._hold_integral, self._grip_closed)

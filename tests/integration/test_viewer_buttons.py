@@ -1,0 +1,70 @@
+"""Clicks in a real browser reach the daemon's loop as operator requests."""
+
+from __future__ import annotations
+
+import asyncio
+import threading
+
+import pytest
+
+from slingdrone_server.core.geometry import Vec3
+from slingdrone_server.core.requests import EmergencyStopRequest, SetOptionsRequest
+from slingdrone_server.core.snapshot import Mode
+from slingdrone_server.outputs.viewer_gui import ESTOP_LABEL, LET_GO_LABEL
+from tests.integration import browser
+from tests.integration.viewer_support import (
+    Publisher,
+    RecordingSink,
+    make_snapshot,
+    running_viewer,
+    viewer_config,
+)
+
+pytestmark = pytest.mark.browser
+
+
+async def test_emergency_stop_click_reaches_the_sink_on_the_daemon_loop() -> None:
+    config = viewer_config()
+    sink = RecordingSink()
+    async with running_viewer(config, sink) as viewer, Publisher(viewer, make_snapshot(config, 0.0)):
+        async with browser.viser_page(viewer.url, ESTOP_LABEL) as page:
+            await page.get_by_role("button", name=ESTOP_LABEL).click()
+            request = await sink.wait_for(lambda r: isinstance(r, EmergencyStopRequest))
+            assert request == EmergencyStopRequest(source="viewer")
+            assert {thread for _, thread in sink.requests} == {threading.get_ident()}
+            await page.get_by_text("EmergencyStop: accepted").wait_for(timeout=30_000)
+
+
+async def test_a_refused_toggle_shows_why_and_snaps_back() -> None:
+    config = viewer_config()
+    sink = RecordingSink(refusal="not while flying a trajectory")
+    snapshot = make_snapshot(config, 0.0, mode=Mode.PROJECTILE)
+    async with running_viewer(config, sink) as viewer, Publisher(viewer, snapshot):
+        async with browser.viser_page(viewer.url, ESTOP_LABEL) as page:
+            checkbox = page.get_by_role("checkbox", name="Ball mode")
+            await checkbox.click()
+            request = await sink.wait_for(lambda r: isinstance(r, SetOptionsRequest))
+            assert request == SetOptionsRequest(ball_mode=True)
+            await page.get_by_text("SetOptions: refused: not while flying a trajectory").wait_for(timeout=30_000)
+            await page.wait_for_function(
+                "() => !document.querySelector('input[type=checkbox]:checked')", timeout=30_000
+            )
+
+
+async def test_let_go_releases_the_hand() -> None:
+    config = viewer_config()
+    moves: list[Vec3 | None] = []
+    released = asyncio.Event()
+
+    def hand_control(position_m: Vec3 | None) -> None:
+        moves.append(position_m)
+        if position_m is None:
+            released.set()
+
+    async with running_viewer(config, hand_control=hand_control) as viewer, Publisher(
+        viewer, make_snapshot(config, 0.0)
+    ):
+        async with browser.viser_page(viewer.url, ESTOP_LABEL) as page:
+            await page.get_by_role("button", name=LET_GO_LABEL).click()
+            await asyncio.wait_for(released.wait(), 30)
+            assert moves[-1] is None

@@ -1,0 +1,212 @@
+"""Test helpers for the viewer: snapshots, a 30 Hz publisher, and a viser wire client.
+
+The wire client speaks viser's real protocol (websocket subprotocol ``viser-v<version>``):
+server frames are ``<QQ`` (msgpack size, zstd size) + zstd(msgpack) + 8-byte-aligned raw
+array buffers that the msgpack refers to by ``{"__binary_index", "dtype"}`` placeholders;
+client frames are plain msgpack of ``Message.as_serializable_dict()``.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import contextlib
+import struct
+import threading
+from collections.abc import AsyncIterator, Callable
+from typing import Any
+
+import msgspec
+import numpy as np
+import viser
+import websockets
+import zstandard
+from viser import _messages as viser_messages
+
+from slingdrone_server.config import SlingDroneConfig, replace
+from slingdrone_server.core.ballistics import predict
+from slingdrone_server.core.geometry import Box, Pose, Vec3, quat_from_euler_xyz
+from slingdrone_server.core.requests import OperatorRequest
+from slingdrone_server.core.snapshot import Health, Mode, Snapshot
+from slingdrone_server.core.trajectory_types import Trajectory
+from slingdrone_server.outputs.viewer import HandControl, ViewerOutput
+
+_FRAME_HEADER = struct.Struct("<QQ")  # msgpack size, zstd size
+WireMessage = dict[str, Any]
+
+
+def viewer_config() -> SlingDroneConfig:
+    """Defaults, but on any free loopback port."""
+    return replace(SlingDroneConfig(), "viewer.port", 0)
+
+
+def trajectory_for_pull(config: SlingDroneConfig, pull_m: Vec3) -> Trajectory:
+    """A real prediction, as the core would make it, for a pull ``pull_m`` from p_des."""
+    arena = Box("arena", config.arena.min_m, config.arena.max_m)
+    return predict(config.slingshot.hover_m, pull_m, config.ballistics, config.slingshot.gain_k, arena)
+
+
+def make_snapshot(config: SlingDroneConfig, t_s: float, **changes: Any) -> Snapshot:
+    """A hovering drone with a pulled holder; ``changes`` override any field."""
+    hx, hy, hz = config.slingshot.hover_m
+    fields: dict[str, Any] = dict(
+        t_s=t_s,
+        mode=Mode.HOVER,
+        hover_m=config.slingshot.hover_m,
+        drone=Pose((hx, hy, hz), quat_from_euler_xyz(0.05, -0.1, 0.3)),
+        drone_velocity_mps=(0.0, 0.0, 0.0),
+        hand=Pose((hx - 0.05, hy, hz - 0.25)),
+        holder=Pose((hx - 0.04, hy, hz - 0.12)),
+        objects={o.name: Pose(o.position_m) for o in config.sim.objects},
+        battery_v=3.92,
+        health=Health(mocap_rate_hz=100.0, mocap_age_s=0.004, telemetry_age_s=0.01, mocap_ok=True, link_ok=True),
+    )
+    fields.update(changes)
+    return Snapshot(**fields)
+
+
+class RecordingSink:
+    """A RequestSink that records each request with the thread it ran on."""
+
+    def __init__(self, refusal: str | None = None) -> None:
+        self.requests: list[tuple[OperatorRequest, int]] = []
+        self.arrived = asyncio.Event()
+        self._refusal = refusal
+
+    def __call__(self, request: OperatorRequest) -> str | None:
+        self.requests.append((request, threading.get_ident()))
+        self.arrived.set()
+        return self._refusal
+
+    async def wait_for(self, predicate: Callable[[OperatorRequest], bool], timeout_s: float = 60.0) -> OperatorRequest:
+        async def poll() -> OperatorRequest:
+            while True:
+                for request, _ in self.requests:
+                    if predicate(request):
+                        return request
+                self.arrived.clear()
+                await self.arrived.wait()
+
+        return await asyncio.wait_for(poll(), timeout_s)
+
+
+@contextlib.asynccontextmanager
+async def running_viewer(
+    config: SlingDroneConfig, sink: RecordingSink | None = None, hand_control: HandControl | None = None
+) -> AsyncIterator[ViewerOutput]:
+    viewer = ViewerOutput(config, sink if sink is not None else RecordingSink(), hand_control)
+    await viewer.start()
+    try:
+        yield viewer
+    finally:
+        await viewer.stop()
+
+
+class Publisher:
+    """Stands in for the daemon: publishes ``current`` to the viewer every tick."""
+
+    def __init__(self, viewer: ViewerOutput, first: Snapshot, rate_hz: float = 30.0) -> None:
+        self.viewer = viewer
+        self.current = first
+        self._period_s = 1.0 / rate_hz
+        self._task: asyncio.Task[None] | None = None
+
+    async def __aenter__(self) -> Publisher:
+        self._task = asyncio.create_task(self._run())
+        return self
+
+    async def __aexit__(self, *exc: object) -> None:
+        assert self._task is not None
+        self._task.cancel()
+        with contextlib.suppress(asyncio.CancelledError):
+            await self._task
+
+    async def _run(self) -> None:
+        loop = asyncio.get_running_loop()
+        next_s = loop.time()
+        while True:
+            self.viewer.publish(self.current, ())
+            next_s += self._period_s
+            await asyncio.sleep(max(0.0, next_s - loop.time()))
+
+
+def decode_frame(frame: bytes) -> list[WireMessage]:
+    """One server->client websocket frame -> its messages, arrays as flat numpy views."""
+    inner_size, zstd_size = _FRAME_HEADER.unpack_from(frame, 0)
+    start = _FRAME_HEADER.size
+    inner = zstandard.ZstdDecompressor().decompress(frame[start : start + zstd_size], max_output_size=inner_size)
+    payload = msgspec.msgpack.decode(inner)
+    offset = start + zstd_size
+    buffers: list[bytes] = []
+    for size in payload["binaryBufferLengths"]:
+        offset += (8 - offset % 8) % 8
+        buffers.append(frame[offset : offset + size])
+        offset += size
+    return [_resolve(m, buffers) for m in payload["messages"]]
+
+
+def _resolve(value: Any, buffers: list[bytes]) -> Any:
+    if isinstance(value, dict):
+        if "__binary_index" in value and "dtype" in value:
+            return np.frombuffer(buffers[value["__binary_index"]], dtype=np.dtype(value["dtype"]))
+        return {k: _resolve(v, buffers) for k, v in value.items()}
+    if isinstance(value, list):
+        return [_resolve(v, buffers) for v in value]
+    return value
+
+
+class ViserWireClient:
+    """A headless viser client: records every message the server sends, can send messages."""
+
+    def __init__(self, url: str) -> None:
+        self._url = url.replace("http://", "ws://")
+        self.messages: list[WireMessage] = []
+        self._changed = asyncio.Event()
+        self._ws: websockets.ClientConnection | None = None
+        self._task: asyncio.Task[None] | None = None
+
+    async def __aenter__(self) -> ViserWireClient:
+        subprotocol = websockets.Subprotocol(f"viser-v{viser.__version__}")
+        self._ws = await websockets.connect(self._url, subprotocols=[subprotocol], max_size=None)
+        self._task = asyncio.create_task(self._receive())
+        return self
+
+    async def __aexit__(self, *exc: object) -> None:
+        assert self._ws is not None and self._task is not None
+        await self._ws.close()
+        with contextlib.suppress(asyncio.CancelledError, websockets.ConnectionClosed):
+            await self._task
+
+    async def _receive(self) -> None:
+        assert self._ws is not None
+        async for frame in self._ws:
+            assert isinstance(frame, bytes)
+            self.messages.extend(decode_frame(frame))
+            self._changed.set()
+
+    async def wait_for(self, predicate: Callable[[WireMessage], bool], timeout_s: float = 30.0) -> WireMessage:
+        """The first message (already received or still to come) that satisfies ``predicate``."""
+
+        async def poll() -> WireMessage:
+            seen = 0
+            while True:
+                for message in self.messages[seen:]:
+                    if predicate(message):
+                        return message
+                seen = len(self.messages)
+                self._changed.clear()
+                await self._changed.wait()
+
+        return await asyncio.wait_for(poll(), timeout_s)
+
+    async def send(self, message: viser_messages.Message) -> None:
+        assert self._ws is not None
+        await self._ws.send(msgspec.msgpack.encode(message.as_serializable_dict()))
+
+
+def is_type(name: str) -> Callable[[WireMessage], bool]:
+    return lambda m: m.get("type") == name
+
+
+def node_points_update(node: str) -> Callable[[WireMessage], bool]:
+    """Matches the SceneNodeUpdateMessage that sends new line-segment points for ``node``."""
+    return lambda m: m.get("type") == "SceneNodeUpdateMessage" and m["name"] == node and "points" in m["updates"]

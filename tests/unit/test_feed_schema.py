@@ -1,0 +1,137 @@
+"""The feed's wire schema: ROS shapes, the NaN rule, and decoding a client's PoseStamped."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from slingdrone_server.bench.feed_load import synthetic_snapshot
+from slingdrone_server.core.geometry import Pose
+from slingdrone_server.core.snapshot import Mode
+from slingdrone_server.errors import MalformedFeedMessage
+from slingdrone_server.outputs import feed_schema as fs
+
+
+def strict_loads(text: str) -> object:
+    """json.loads that refuses NaN/Infinity, like a browser's JSON.parse."""
+
+    def refuse(name: str) -> object:
+        raise ValueError(f"invalid JSON constant {name}")
+
+    return json.loads(text, parse_constant=refuse)
+
+
+def wire(topic: str, tick: int = 40, **changes: object) -> dict:
+    snap = dataclasses.replace(synthetic_snapshot(tick, 12.25), **changes)
+    msg = fs.snapshot_messages(snap)[topic]
+    return strict_loads(fs.encode_frame(fs.PublishFrame(topic, msg)))  # type: ignore[return-value]
+
+
+def test_state_has_the_ros_shape_and_wire_names() -> None:
+    frame = wire(fs.STATE)
+    assert frame["op"] == "publish" and frame["topic"] == fs.STATE
+    state = frame["msg"]
+    assert state["header"] == {"stamp": {"sec": 12, "nanosec": 250_000_000}, "frame_id": "world"}
+    assert state["mode"] == "SLINGSHOT"
+    assert set(state["displacement"]) == {"x", "y", "z"}
+    assert set(state["last_transition"]) == {"stamp", "from", "to", "reason"}
+    assert state["last_transition"]["from"] == "HOVER" and state["last_transition"]["to"] == "SLINGSHOT"
+    assert state["holding"] == "" and state["target_object"] == ""
+    assert state["mocap_ok"] is True and state["mocap_rate_hz"] == 100.0
+
+
+def test_non_finite_floats_become_null_not_invalid_json() -> None:
+    state = wire(fs.STATE, battery_v=float("nan"), pull_force_n=float("inf"),
+                 displacement_m=(float("-inf"), 0.0, 1.0))["msg"]
+    assert state["battery_v"] is None and state["pull_force_n"] is None
+    assert state["displacement"] == {"x": None, "y": 0.0, "z": 1.0}
+
+
+@given(st.tuples(st.floats(), st.floats(), st.floats()), st.floats())
+def test_any_float_values_encode_to_valid_json(d: tuple[float, float, float], t_s: float) -> None:
+    snap = dataclasses.replace(synthetic_snapshot(40, 1.0), displacement_m=d, t_s=t_s,
+                               displacement_norm_m=d[0], drone=Pose(d))
+    for topic, msg in fs.snapshot_messages(snap).items():
+        strict_loads(fs.encode_frame(fs.PublishFrame(topic, msg)))
+
+
+@pytest.mark.parametrize(("t_s", "expected"), [
+    (0.0, (0, 0)), (1.5, (1, 500_000_000)), (1.9999999999, (1, 999_999_999)),
+    (-3.0, (0, 0)), (float("nan"), (0, 0)), (float("inf"), (0, 0)),
+])
+def test_time_from_seconds(t_s: float, expected: tuple[int, int]) -> None:
+    stamp = fs.Time.from_seconds(t_s)
+    assert (stamp.sec, stamp.nanosec) == expected
+
+
+def test_path_poses_are_stamped_along_the_flight() -> None:
+    snap = synthetic_snapshot(40, 10.0)
+    path = wire(fs.TRAJECTORY)["msg"]
+    assert snap.trajectory is not None
+    assert len(path["poses"]) == len(snap.trajectory.points_m)
+    last = path["poses"][-1]
+    stamp_s = last["header"]["stamp"]["sec"] + last["header"]["stamp"]["nanosec"] * 1e-9
+    assert stamp_s == pytest.approx(12.25 + snap.trajectory.flight_time_s, abs=1e-6)
+    assert last["pose"]["position"]["z"] == pytest.approx(snap.trajectory.end_m[2])
+
+
+def test_absent_data_leaves_topics_out_and_empties_the_path() -> None:
+    snap = dataclasses.replace(synthetic_snapshot(0, 1.0), drone=None, target_m=None)
+    assert snap.mode == Mode.HOVER and snap.trajectory is None
+    messages = fs.snapshot_messages(snap)
+    assert fs.DRONE_POSE not in messages and fs.TARGET not in messages
+    assert fs.GROUND_GOAL not in messages  # only when the core publishes a goal
+    assert messages[fs.TRAJECTORY] == fs.Path(messages[fs.TRAJECTORY].header, ())
+
+
+def test_ground_goal_and_objects() -> None:
+    goal = wire(fs.GROUND_GOAL, ground_goal_m=(1.0, 2.0, 0.0))["msg"]
+    assert goal["point"] == {"x": 1.0, "y": 2.0, "z": 0.0}
+    objects = wire(fs.OBJECTS)["msg"]["objects"]
+    assert [o["name"] for o in objects] == ["can", "cube"]
+    assert objects[1]["pose"]["position"] == {"x": 1.6, "y": 0.4, "z": 0.05}
+
+
+def test_every_topic_type_is_a_schema_class() -> None:
+    messages = fs.snapshot_messages(dataclasses.replace(
+        synthetic_snapshot(40, 1.0), ground_goal_m=(0.0, 0.0, 0.0), ball_m=(0.0, 0.0, 1.0)))
+    assert set(messages) == set(fs.TOPIC_TYPES)
+    for topic, msg in messages.items():
+        assert fs.TOPIC_TYPES[topic] == type(msg).ros_type
+
+
+def pose_msg(**pose: object) -> dict:
+    base = {"position": {"x": 1, "y": 2.5, "z": 0.5}, "orientation": {"x": 0, "y": 0, "z": 0, "w": 2}}
+    return {"header": {"frame_id": "world"}, "pose": {**base, **pose}}
+
+
+def test_pose_from_wire_normalizes_the_quaternion() -> None:
+    assert fs.pose_from_wire(pose_msg()) == Pose((1.0, 2.5, 0.5), (0.0, 0.0, 0.0, 1.0))
+    no_header = pose_msg()
+    del no_header["header"]
+    assert fs.pose_from_wire(no_header).position_m == (1.0, 2.5, 0.5)
+
+
+@pytest.mark.parametrize("bad", [
+    None, [], {"pose": None}, {"pose": {"position": {"x": 1, "y": 2}}},
+    pose_msg(position={"x": True, "y": 0, "z": 0}),
+    pose_msg(position={"x": "1", "y": 0, "z": 0}),
+    pose_msg(position={"x": float("inf"), "y": 0, "z": 0}),
+    pose_msg(orientation={"x": 0, "y": 0, "z": 0, "w": 0}),
+    {**pose_msg(), "header": {"frame_id": "map"}},
+])
+def test_pose_from_wire_rejects_bad_messages(bad: object) -> None:
+    with pytest.raises(MalformedFeedMessage):
+        fs.pose_from_wire(bad)
+
+
+def test_protocol_frames_omit_absent_ids() -> None:
+    status = strict_loads(fs.encode_frame(fs.StatusFrame("error", "nope")))
+    assert status == {"op": "status", "level": "error", "msg": "nope"}
+    response = strict_loads(fs.encode_frame(fs.ServiceResponseFrame("/s", {"message": "x"}, False, 7)))
+    assert response == {"op": "service_response", "service": "/s", "values": {"message": "x"},
+                        "result": False, "id": 7}
