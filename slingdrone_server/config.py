@@ -48,7 +48,7 @@ class SlingshotConfig:
     hover_m: Vec3 = (0.0, 0.0, 1.0)
     deadband_m: float = _num(0.020, 0.001, 0.5)
     gain_k: float = _num(95.0, 0.0, 1000.0)
-    release_speed_mps: float = _num(0.3, 0.01, 10.0)
+    release_speed_mps: float = _num(0.04, 0.005, 10.0)
     hysteresis_m: float = _num(0.005, 0.0, 0.1)
     min_aim_s: float = _num(0.3, 0.0, 10.0)
     release_timeout_s: float = _num(1.0, 0.05, 30.0)
@@ -115,6 +115,8 @@ class DroneConfig:
     link_timeout_s: float = _num(1.0, 0.05, 60.0)
     connect_timeout_s: float = _num(20.0, 0.5, 300.0)
     grip_param: str = "gripper.closed"
+    mavlink_pose_message: str = _choice("vision_position_estimate", "vision_position_estimate", "att_pos_mocap")
+    mavlink_setpoint_rate_hz: float = _num(50.0, 5.0, 500.0)
 
 
 @dataclass(frozen=True, slots=True)

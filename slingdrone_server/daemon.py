@@ -48,6 +48,7 @@ class Daemon:
         now: Callable[[], float] | None = None,
         on_command: Callable[[float, DroneCommand], None] | None = None,
         on_telemetry: Callable[[Telemetry], None] | None = None,
+        on_request: Callable[[float, OperatorRequest, str | None], None] | None = None,
     ) -> None:
         self.config = config
         self.core = SlingshotCore(config)
@@ -56,6 +57,7 @@ class Daemon:
         self._now = now
         self._on_command = on_command
         self._on_telemetry = on_telemetry
+        self._on_request = on_request
         self._period_s = 1.0 / config.loop.tick_rate_hz
         self._next_tick_s: float | None = None
         self.sender = CommandSender(link, on_sent=self._command_sent)
@@ -70,7 +72,7 @@ class Daemon:
     # ----- inputs -----
     def on_mocap_frame(self, frame: MocapFrame) -> None:
         self.stats.mocap_frames += 1
-        self.core.feed_mocap(frame.t_s, frame.bodies)
+        self.core.feed_mocap(frame.t_s, frame.bodies, frame_number=frame.frame_number)
         drone = frame.bodies.get(self.config.mocap.drone_body)
         if drone is not None:
             self.sender.submit(ExternalPose(frame.t_s, drone))
@@ -83,7 +85,11 @@ class Daemon:
 
     def request(self, req: OperatorRequest) -> str | None:
         """Operator request from an output (viewer button, feed service); None = accepted."""
-        return self.core.request(self.now(), req)
+        t_s = self.now()
+        refusal = self.core.request(t_s, req)
+        if self._on_request is not None:
+            self._on_request(t_s, req, refusal)
+        return refusal
 
     # ----- the tick -----
     async def advance_to(self, t_s: float, *, wait_for_link: bool = False) -> None:

@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import asyncio
 import contextlib
-import logging
 import signal
 import time
 from dataclasses import dataclass
@@ -19,16 +18,12 @@ from .config import SlingDroneConfig
 from .daemon import Daemon
 from .daemon_sim import SimMaster
 from .drones.sim import SimLink
-from .mocap.decoder import MocapDecoder
-from .mocap.receiver import UdpMocapReceiver
-from .outputs.base import Output
+from .mocap.receiver import UdpMocapReceiver, open_receiver
 from .sim.loop import SimWorld
 from .sim.scripted import ScriptedUser
 from .sim.users import InteractiveUser
 from .summary import run_summary
-
-log = logging.getLogger(__name__)
-
+from .wiring import OutputSet, announce, build_outputs
 
 @dataclass(frozen=True, slots=True)
 class DemoOptions:
@@ -39,7 +34,7 @@ class DemoOptions:
 
 
 class DemoStack:
-    """Everything the demo runs; build with :func:`build`, then ``await run()``."""
+    """Everything the demo runs; ``await start()``, ``await run()``, ``await close()``."""
 
     def __init__(self, config: SlingDroneConfig, options: DemoOptions) -> None:
         self.config = config
@@ -48,65 +43,46 @@ class DemoStack:
         self.master: SimMaster | None = None
         self.receiver: UdpMocapReceiver | None = None
         self.daemon: Daemon | None = None
-        self.viewer: Any = None
-        self.feed: Any = None
-        self.recorder: Any = None
+        self.out = OutputSet()
         self.stop_event = asyncio.Event()
-        self.ready = asyncio.Event()
         self.wall_s = 0.0
+
+    @property
+    def viewer(self) -> Any:
+        return self.out.viewer
+
+    @property
+    def feed(self) -> Any:
+        return self.out.feed
 
     async def start(self) -> None:
         cfg = self.config
-        link = SimLink(self.sim.firmware, now=lambda: self._now())
+        link = SimLink(self.sim.firmware, now=self._now)
         await link.connect()
-        outputs = self._make_outputs()
-        self.daemon = Daemon(cfg, link, outputs, now=self._now, **self._recorder_hooks())
-        decoder = MocapDecoder(cfg.mocap.kind, allowlist=cfg.mocap.allowlist,  # type: ignore[arg-type]
-                               max_datagram_bytes=cfg.mocap.max_datagram_bytes)
-        self.receiver = UdpMocapReceiver(
-            decoder, host=cfg.mocap.host, port=cfg.mocap.port, now=self._now, queue_size=0,
+        user = self.sim.user
+        self.out = build_outputs(
+            cfg, self._request, viewer=not self.options.headless, feed=True,
+            record_path=self.options.record_path,
+            hand_control=user.set_hand_target if isinstance(user, InteractiveUser) else None,
+        )
+        self.daemon = Daemon(cfg, link, self.out.outputs, now=self._now, **self.out.daemon_hooks())
+        self.receiver = await open_receiver(
+            cfg.mocap, now=self._now, queue_size=0,
             on_frame=self.daemon.on_mocap_frame, on_datagram=self._on_datagram,
         )
-        await self.receiver.start()
         self.master = SimMaster(self.sim, self.daemon, link, self.receiver.port, self.options.speed)
         await self.daemon.start()
         self.daemon.spawn(self.daemon.consume_telemetry(), "telemetry")
-        self.ready.set()
 
     def _now(self) -> float:
         return self.master.now() if self.master is not None else 0.0
 
     def _on_datagram(self, t_s: float, sender: str, data: bytes) -> None:
-        if self.recorder is not None:
-            self.recorder.record_datagram(t_s, sender, self.config.mocap.port, data)
+        if self.out.recorder is not None:
+            assert self.receiver is not None
+            self.out.recorder.record_datagram(t_s, sender, self.receiver.port, data)
         assert self.master is not None
         self.master.on_datagram(t_s, sender, data)
-
-    def _recorder_hooks(self) -> dict[str, Any]:
-        if self.recorder is None:
-            return {}
-        return {"on_command": self.recorder.record_command, "on_telemetry": self.recorder.record_telemetry}
-
-    def _make_outputs(self) -> list[Output]:
-        cfg = self.config
-        outputs: list[Output] = []
-        if self.options.record_path:
-            from .outputs.recorder import Recorder
-
-            self.recorder = Recorder(self.options.record_path, cfg)
-            outputs.append(self.recorder)
-        if cfg.viewer.enabled and not self.options.headless:
-            from .outputs.viewer import ViewerOutput
-
-            hand = self.sim.user.set_hand_target if isinstance(self.sim.user, InteractiveUser) else None
-            self.viewer = ViewerOutput(cfg, self._request, hand_control=hand)
-            outputs.append(self.viewer)
-        if cfg.feed.enabled:
-            from .outputs.feed import FeedOutput
-
-            self.feed = FeedOutput(cfg, self._request)
-            outputs.append(self.feed)
-        return outputs
 
     def _request(self, req: Any) -> str | None:
         assert self.daemon is not None
@@ -168,13 +144,7 @@ async def run_demo(config: SlingDroneConfig, options: DemoOptions, announce: boo
 
 
 def _announce(stack: DemoStack) -> None:
-    lines = [f"SlingDrone demo ({stack.config.sim.scenario} scenario)"]
-    if stack.viewer is not None:
-        lines.append(f"  viewer:  {stack.viewer.url}")
-    if stack.feed is not None:
-        lines.append(f"  feed:    ws://{stack.feed.host}:{stack.feed.port}  (rosbridge v2)")
-        lines.append(f"  headset: http://{stack.feed.host}:{stack.feed.port}/headset/")
     assert stack.receiver is not None
-    lines.append(f"  mocap:   Vicon UDP on 127.0.0.1:{stack.receiver.port}")
-    lines.append("  Ctrl-C to stop.")
-    print("\n".join(lines), flush=True)
+    text = announce(f"SlingDrone demo ({stack.config.sim.scenario} scenario)", stack.out,
+                    f"simulated Vicon, UDP to 127.0.0.1:{stack.receiver.port}")
+    print(text + "\n  Ctrl-C to stop.", flush=True)

@@ -1,16 +1,19 @@
 """Inverse ballistics: which pull D makes the quadratic-drag throw land on a target.
 
 The leash only pulls sideways and down (D_z ≤ 0), so v0 = −k·D never points down. Per-axis
-drag keeps z independent of x-y, which makes a horizontal pull exactly invertible: the fall
-time T to the target height does not depend on the horizontal speed, and the speed that
-covers distance d in T is expm1(c·d)/(c·T). Only when a horizontal pull at ``max_pull_m``
-falls short (or the target is above the start) is the throw tilted upward: then |D| =
-``max_pull_m`` and the flattest elevation that reaches is solved for (continuous with the
-horizontal pull at the boundary).
+drag keeps every axis independent, which makes the inversion exact: for a vertical launch
+speed w0 the time T at which the throw passes the target height going down does not depend
+on x-y, and each horizontal axis then needs v = sign(d)·expm1(c·|d|)/(c·T) to cover its
+offset d. What remains is the choice of w0 (pull policy):
+
+1. w0 = 0, a horizontal pull, whenever it reaches (target below the start, |D| ≤ max_pull);
+2. else the flattest throw at full pull: the smallest w0 whose total speed is k·max_pull
+   (continuous with rule 1 at the edge of horizontal reach);
+3. a target at or above the start that full pull would overshoot even at the lowest
+   elevation that reaches its height gets the gentlest throw (the w0 of least total speed).
 
 Targets nearer than the shortest horizontal throw (|D| just above the deadband) are
-reported unreachable: a steep lob could reach them, but its height is not worth the risk
-indoors, and :func:`reachable_range_m` tells a caller where targets can be placed.
+unreachable: a steep lob could reach them, but not without climbing far above the drone.
 """
 
 from __future__ import annotations
@@ -25,7 +28,7 @@ from .ballistics_ode import drag_per_m
 from .ballistics_path import finite_vec3
 from .geometry import Vec3
 
-_ANGLE_XTOL_RAD = 1e-13
+_W_XTOL_MPS = 1e-12
 
 
 def _check_gain_and_pulls(gain_k: float, deadband_m: float, max_pull_m: float) -> None:
@@ -36,49 +39,47 @@ def _check_gain_and_pulls(gain_k: float, deadband_m: float, max_pull_m: float) -
         raise ValueError("gain_k must be > 0: with k = 0 no pull throws anything")
 
 
-def _range_m(cfg: BallisticsConfig, z0_m: float, speed_mps: float, angle_rad: float, z_m: float) -> float:
-    """Horizontal distance travelled when the throw passes height ``z_m`` going down (−1 if never)."""
-    flight = quadratic_flight((0.0, 0.0, z0_m), (speed_mps * math.cos(angle_rad), 0.0,
-                              speed_mps * math.sin(angle_rad)), drag_per_m(cfg), cfg.gravity_mps2)
-    t_s = flight.descent_time_s(z_m)
-    if not math.isfinite(t_s):
-        return -1.0
-    return float(flight.positions([t_s])[0, 0])
-
-
-def _horizontal_speed_mps(cfg: BallisticsConfig, z0_m: float, z_m: float, distance_m: float) -> float | None:
-    """Horizontal launch speed landing ``distance_m`` away at height ``z_m`` (None: cannot descend)."""
-    fall_s = quadratic_flight((0.0, 0.0, z0_m), (0.0, 0.0, 0.0), drag_per_m(cfg),
-                              cfg.gravity_mps2).descent_time_s(z_m)
-    if not math.isfinite(fall_s) or fall_s == 0.0:
+def _launch_mps(cfg: BallisticsConfig, start: Vec3, target: Vec3, w0: float) -> Vec3 | None:
+    """v0 with vertical part ``w0`` that passes ``target`` going down (None: never gets there)."""
+    c = drag_per_m(cfg)
+    t_s = quadratic_flight(start, (0.0, 0.0, w0), c, cfg.gravity_mps2).descent_time_s(target[2])
+    if not (math.isfinite(t_s) and t_s > 0.0):
         return None
-    return drag_v0_times_t(distance_m, drag_per_m(cfg)) / fall_s
+    dx, dy = target[0] - start[0], target[1] - start[1]
+    return (math.copysign(drag_v0_times_t(abs(dx), c) / t_s, dx),
+            math.copysign(drag_v0_times_t(abs(dy), c) / t_s, dy), w0)
 
 
-def _lowest_rising_angle_rad(cfg: BallisticsConfig, speed_mps: float, rise_m: float) -> float | None:
-    """Smallest elevation whose apex climbs ``rise_m`` (0 when the target is not above the start)."""
-    if rise_m <= 0.0:
+def _speed_mps(cfg: BallisticsConfig, start: Vec3, target: Vec3, w0: float) -> float:
+    v0 = _launch_mps(cfg, start, target, w0)
+    return math.inf if v0 is None else math.sqrt(v0[0] ** 2 + v0[1] ** 2 + v0[2] ** 2)
+
+
+def _lowest_w0_mps(cfg: BallisticsConfig, rise_m: float) -> float | None:
+    """Slightly more than the climb rate whose apex just reaches ``rise_m`` above the start."""
+    if rise_m < 0.0:
         return 0.0
     c, g = drag_per_m(cfg), cfg.gravity_mps2
     if g == 0.0:
         return None
     w_min = math.sqrt(2 * g * rise_m) if c == 0.0 else math.sqrt(g / c * math.expm1(2 * c * rise_m))
-    return math.asin(w_min / speed_mps) if w_min <= speed_mps else None
+    return w_min * (1 + 1e-9) + 1e-12  # strictly above: the apex itself is a tangent, not a crossing
 
 
-def _tilted_angle_rad(cfg: BallisticsConfig, z0_m: float, z_m: float, distance_m: float,
-                      speed_mps: float) -> float | None:
-    """Flattest elevation at ``speed_mps`` whose range is ``distance_m`` (None: out of range)."""
-    lo = _lowest_rising_angle_rad(cfg, speed_mps, z_m - z0_m)
-    if lo is None:
+def _tilted_w0_mps(cfg: BallisticsConfig, start: Vec3, target: Vec3, max_speed_mps: float) -> float | None:
+    """Rules 2 and 3: the climb rate of the throw, or None when full pull cannot reach."""
+    w_lo = _lowest_w0_mps(cfg, target[2] - start[2])
+    if w_lo is None or w_lo >= max_speed_mps:
         return None
-    best = minimize_scalar(lambda a: -_range_m(cfg, z0_m, speed_mps, a, z_m),
-                           bounds=(lo, math.pi / 2), method="bounded", options={"xatol": 1e-10})
-    hi = float(best.x)
-    if _range_m(cfg, z0_m, speed_mps, hi, z_m) < distance_m:
+    best = minimize_scalar(lambda w: _speed_mps(cfg, start, target, w), bounds=(w_lo, max_speed_mps),
+                           method="bounded", options={"xatol": 1e-10})
+    w_gentle = float(best.x)
+    if _speed_mps(cfg, start, target, w_gentle) > max_speed_mps:
         return None
-    return float(brentq(lambda a: _range_m(cfg, z0_m, speed_mps, a, z_m) - distance_m, lo, hi,
-                        xtol=_ANGLE_XTOL_RAD))
+    if _speed_mps(cfg, start, target, w_lo) < max_speed_mps:
+        return w_gentle
+    return float(brentq(lambda w: _speed_mps(cfg, start, target, w) - max_speed_mps, w_lo, w_gentle,
+                        xtol=_W_XTOL_MPS))
 
 
 def aim_displacement(
@@ -88,35 +89,33 @@ def aim_displacement(
     """The pull D (D_z ≤ 0, deadband < |D| ≤ max_pull) whose throw lands on ``target_m``.
 
     "Lands" means: passes the target's height going down at the target's x-y. None when no
-    such pull exists (too near, too far, or straight below the start).
+    such pull exists (too near, too far, too high, or straight below the start).
     """
     start, target = finite_vec3("start_m", start_m), finite_vec3("target_m", target_m)
     _check_gain_and_pulls(gain_k, deadband_m, max_pull_m)
-    dx, dy = target[0] - start[0], target[1] - start[1]
-    distance_m = math.hypot(dx, dy)
-    if distance_m == 0.0:
+    if target[0] == start[0] and target[1] == start[1]:
         return None
-    away_x, away_y = -dx / distance_m, -dy / distance_m  # the pull points away from the target
-    speed = _horizontal_speed_mps(cfg, start[2], target[2], distance_m)
-    if speed is not None and speed / gain_k <= max_pull_m:
-        pull_m = speed / gain_k
-        return (away_x * pull_m, away_y * pull_m, 0.0) if pull_m > deadband_m else None
-    if max_pull_m <= deadband_m:
+    max_speed = gain_k * max_pull_m
+    v0 = _launch_mps(cfg, start, target, 0.0) if target[2] < start[2] else None
+    if v0 is None or math.hypot(v0[0], v0[1]) > max_speed:
+        w0 = _tilted_w0_mps(cfg, start, target, max_speed)
+        v0 = None if w0 is None else _launch_mps(cfg, start, target, w0)
+    if v0 is None:
         return None
-    angle = _tilted_angle_rad(cfg, start[2], target[2], distance_m, gain_k * max_pull_m)
-    if angle is None:
-        return None
-    horizontal_m = max_pull_m * math.cos(angle)
-    return (away_x * horizontal_m, away_y * horizontal_m, -max_pull_m * math.sin(angle))
+    pull = (-v0[0] / gain_k, -v0[1] / gain_k, 0.0 - v0[2] / gain_k)
+    size = math.sqrt(pull[0] ** 2 + pull[1] ** 2 + pull[2] ** 2)
+    return pull if deadband_m < size <= max_pull_m * (1 + 1e-12) else None
 
 
 def reachable_range_m(
     start_m: Vec3, cfg: BallisticsConfig, gain_k: float, deadband_m: float,
     max_pull_m: float = 0.1, target_z_m: float = 0.0,
 ) -> tuple[float, float]:
-    """(nearest, farthest) horizontal distance a horizontal pull lands at height ``target_z_m``.
+    """(nearest, farthest) horizontal distance a horizontal pull lands at, in every direction.
 
-    The nearest is the limit for |D| → deadband (exclusive), the farthest is |D| = max_pull.
+    Per-axis drag brakes a throw along an axis most and a diagonal one least, so the nearest
+    is the diagonal throw at |D| = deadband and the farthest the axis throw at |D| = max_pull:
+    every target in between is reachable horizontally, whatever its direction.
     """
     start = finite_vec3("start_m", start_m)
     _check_gain_and_pulls(gain_k, deadband_m, max_pull_m)
@@ -124,8 +123,16 @@ def reachable_range_m(
         raise ValueError(f"target_z_m must be finite and below the start height {start[2]}, got {target_z_m!r}")
     if max_pull_m <= deadband_m:
         raise ValueError(f"max_pull_m {max_pull_m} must exceed the deadband {deadband_m}")
-    near = _range_m(cfg, start[2], gain_k * deadband_m, 0.0, target_z_m)
-    far = _range_m(cfg, start[2], gain_k * max_pull_m, 0.0, target_z_m)
-    if far < 0.0:
+    flight = quadratic_flight((0.0, 0.0, start[2]), (0.0, 0.0, 0.0), drag_per_m(cfg), cfg.gravity_mps2)
+    fall_s = flight.descent_time_s(target_z_m)
+    if not math.isfinite(fall_s):
         raise ValueError("with no gravity a horizontal throw never descends to the target height")
+    diagonal = gain_k * deadband_m / math.sqrt(2.0)
+    near = math.sqrt(2.0) * _drag_distance_m(diagonal * fall_s, drag_per_m(cfg))
+    far = _drag_distance_m(gain_k * max_pull_m * fall_s, drag_per_m(cfg))
     return (near, far)
+
+
+def _drag_distance_m(v0_times_t: float, drag_per_m: float) -> float:
+    """Distance a drag-only axis covers: the inverse of :func:`drag_v0_times_t`."""
+    return v0_times_t if drag_per_m == 0.0 else math.log1p(drag_per_m * v0_times_t) / drag_per_m

@@ -182,6 +182,8 @@ def finish(
     t_apex = min(max(path.apex_time_s, 0.0), t_max)
     times = _times(n, t_max, t_apex)
     points = path.positions(times)
+    if end is EndKind.FLOOR:
+        points[n - 1, 2] = 0.0  # the closed form/event puts it there to rounding; say so exactly
     t_end, hit = t_max, None
     end_point, apex_point = points[n - 1 :].tolist()
     if not (_inside(arena, end_point) and _inside(arena, apex_point)):
@@ -192,10 +194,7 @@ def finish(
     if t_end != t_max:
         times = _times(n, t_end, min(t_apex, t_end))
         points = path.positions(times)
-    xs, ys, zs = points[:n].T.tolist()
-    if end is EndKind.FLOOR:
-        zs[-1] = 0.0  # the closed form/event puts it there to rounding; say so exactly
-    pts = tuple(zip(xs, ys, zs))
+    pts = tuple(zip(*points[:n].T.tolist()))
     return Trajectory(
         model=model, start_m=start_m, v0_mps=v0_mps, times_s=tuple(times[:n].tolist()),
         points_m=pts, end=end, end_m=pts[-1], flight_time_s=float(t_end),

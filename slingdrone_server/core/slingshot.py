@@ -10,7 +10,8 @@ an impossible request is refused with a reason.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from collections.abc import Callable
+from typing import Any
 
 from ..config import SlingDroneConfig
 from ..errors import IllegalTransition
@@ -42,23 +43,30 @@ POINTINGS = ("slingshot", "linear")
 NO_TILT_CHECK = frozenset({Mode.IDLE, Mode.ESTOP})  # motors off: a carried drone may tilt
 
 
-@dataclass(slots=True)
-class CoreCounters:
-    """Inputs the core refused to act on, by kind (mutable, for health and tests)."""
+def _real(value: object) -> bool:
+    return isinstance(value, (int, float)) and not isinstance(value, bool)
 
-    bad_inputs: int = 0  # malformed mocap/telemetry values, stale or duplicate telemetry
-    bad_ticks: int = 0  # non-finite or backwards tick times
-    refused: int = 0  # operator requests answered with a reason
-    internal_errors: int = 0  # IllegalTransition raised inside tick (a bug, never a crash)
+
+def _vectors_ok(position_m: object, orientation: object) -> bool:
+    """A 3-vector and a quaternion of real numbers (NaN allowed: checked later, counted)."""
+    return (
+        isinstance(position_m, tuple) and len(position_m) == 3
+        and isinstance(orientation, tuple) and len(orientation) == 4
+        and all(_real(v) for v in (*position_m, *orientation))
+    )
 
 
 def _well_formed(pose: object) -> bool:
-    """A Pose whose vectors have the right lengths and hold real numbers."""
-    if not isinstance(pose, Pose):
-        return False
-    p, q = pose.position_m, pose.orientation
-    ok_types = all(isinstance(v, (int, float)) for v in (*p, *q))
-    return len(p) == 3 and len(q) == 4 and ok_types
+    return isinstance(pose, Pose) and _vectors_ok(pose.position_m, pose.orientation)
+
+
+def _telemetry_ok(tel: object, last_t_s: float) -> bool:
+    """Well-formed, finite time, newer than the last sample (NaN battery = not reported)."""
+    return (
+        isinstance(tel, Telemetry)
+        and _real(tel.t_s) and math.isfinite(tel.t_s) and tel.t_s > last_t_s
+        and _vectors_ok(tel.position_m, tel.orientation) and _real(tel.battery_v)
+    )
 
 
 class SlingshotCore(ModeRules):
@@ -66,7 +74,6 @@ class SlingshotCore(ModeRules):
 
     def __init__(self, config: SlingDroneConfig) -> None:
         super().__init__(config)
-        self.counters = CoreCounters()
         self._transitions: list[Transition] = []
         self._last_transition: Transition | None = None
         self._last_tick_s = -math.inf
@@ -78,7 +85,7 @@ class SlingshotCore(ModeRules):
         self, t_s: float, bodies: dict[str, Pose], frame_number: int | None = None
     ) -> None:
         """One mocap frame; untracked bodies are simply absent from ``bodies``."""
-        if not (isinstance(t_s, (int, float)) and math.isfinite(t_s) and isinstance(bodies, dict)):
+        if not (_real(t_s) and math.isfinite(t_s) and isinstance(bodies, dict)):
             self.counters.bad_inputs += 1
             return
         drone_seen = False
@@ -109,12 +116,7 @@ class SlingshotCore(ModeRules):
         self.on_drone_sample(t_s, pose.position_m, velocity_mps)
 
     def feed_telemetry(self, tel: Telemetry) -> None:
-        if not (
-            isinstance(tel, Telemetry)
-            and isinstance(tel.t_s, (int, float))
-            and math.isfinite(tel.t_s)
-            and tel.t_s > self.telemetry_t_s
-        ):
+        if not _telemetry_ok(tel, self.telemetry_t_s):
             self.counters.bad_inputs += 1
             return
         self.telemetry = tel
@@ -126,7 +128,7 @@ class SlingshotCore(ModeRules):
 
     def request(self, t_s: float, req: object) -> str | None:
         """Act on an operator request: None when accepted, else why it was refused."""
-        t_s = t_s if isinstance(t_s, (int, float)) and math.isfinite(t_s) else self._now()
+        t_s = t_s if _real(t_s) and math.isfinite(t_s) else self._now()
         handler = self._request_handlers().get(type(req))
         if handler is None:
             reason: str | None = f"unknown request type {type(req).__name__}"
@@ -143,7 +145,7 @@ class SlingshotCore(ModeRules):
 
     def tick(self, t_s: float) -> Snapshot:
         """Run the rules at ``t_s``; a non-finite or backwards time returns the last snapshot."""
-        if not (isinstance(t_s, (int, float)) and math.isfinite(t_s)) or t_s < self._last_tick_s:
+        if not (_real(t_s) and math.isfinite(t_s)) or t_s < self._last_tick_s:
             self.counters.bad_ticks += 1
             return self._last_snapshot
         self._last_tick_s = t_s
@@ -170,15 +172,27 @@ class SlingshotCore(ModeRules):
 
     # ----- requests -----
 
-    def _request_handlers(self) -> dict[type, object]:
+    def _request_handlers(self) -> dict[type, Callable[[float, Any], str | None]]:
         return {
             TakeOffRequest: self._take_off,
-            LandRequest: lambda t, _r: self.fire(t, LandRequested("land: requested by operator")),
-            EmergencyStopRequest: lambda t, r: self._emergency_stop(t, f"e-stop: by {r.source}"),
-            ResetRequest: lambda t, _r: self.fire(t, ResetRequested("reset by operator")),
+            LandRequest: self._land,
+            EmergencyStopRequest: self._stop_request,
+            ResetRequest: self._reset,
             SetOptionsRequest: self._set_options,
             HandPoseInput: self._hand_pose,
         }
+
+    def _land(self, t_s: float, _req: LandRequest) -> str | None:
+        self.fire(t_s, LandRequested("land: requested by operator"))
+        return None
+
+    def _reset(self, t_s: float, _req: ResetRequest) -> str | None:
+        self.fire(t_s, ResetRequested("reset by operator"))
+        return None
+
+    def _stop_request(self, t_s: float, req: EmergencyStopRequest) -> str | None:
+        self._emergency_stop(t_s, f"e-stop: by {req.source}")
+        return None
 
     def _take_off(self, t_s: float, _req: TakeOffRequest) -> str | None:
         event = TakeOffRequested("takeoff: requested by operator")
@@ -206,11 +220,13 @@ class SlingshotCore(ModeRules):
             return f"options can't change in mode {self.mode.value} (only IDLE, HOVER, SLINGSHOT)"
         if req.pointing is not None and req.pointing not in POINTINGS:
             return f"pointing {req.pointing!r}: choose one of {', '.join(POINTINGS)}"
+        if not all(v is None or isinstance(v, bool) for v in (req.placement_mode, req.ball_mode)):
+            return "placement_mode and ball_mode must be true, false or None"
         opts = self.options
         if req.placement_mode is not None:
-            opts.placement_mode = bool(req.placement_mode)
+            opts.placement_mode = req.placement_mode
         if req.ball_mode is not None:
-            opts.ball_mode = bool(req.ball_mode)
+            opts.ball_mode = req.ball_mode
         if req.pointing is not None:
             opts.pointing = req.pointing
         return None

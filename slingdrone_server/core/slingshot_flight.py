@@ -85,7 +85,7 @@ class FlightRules(CoreState):
         try:
             plan = make_plan()
         except PlanError:
-            self.plan_errors += 1
+            self.counters.plan_errors += 1
             return FlightTimer(t_s, None)
         self.send(FlyTrajectory(plan))
         return FlightTimer(t_s, plan)
@@ -134,7 +134,7 @@ class FlightRules(CoreState):
         try:
             plan = plan_trajectory(traj, *self._limits(), end_height_m=end_height_m)
         except PlanError as exc:
-            self.plan_errors += 1
+            self.counters.plan_errors += 1
             self.fire(t_s, PlanFailed(f"launch refused: {exc}"))
             return
         self.flight = FlightTimer(t_s, plan)

@@ -159,6 +159,7 @@ class ModeRules(FlightRules):
         elif self.pull_armed and n > s.deadband_m + s.hysteresis_m:
             self.fire(t_s, PullStarted(
                 f"pull: |D|={n:.3f} m > δd+h={s.deadband_m + s.hysteresis_m:.3f} m"))
+            self._step_slingshot(t_s)  # the first aiming snapshot already shows the trajectory
 
     def _step_slingshot(self, t_s: float) -> None:
         drone = self.drone_pose()

@@ -27,6 +27,18 @@ VELOCITY_WINDOW_S = 0.05  # fusion's least-squares window (see fusion.py)
 
 
 @dataclass(slots=True)
+class CoreCounters:
+    """Inputs the core refused to act on, by kind (mutable, for health and tests)."""
+
+    bad_inputs: int = 0  # malformed mocap/telemetry values, stale or duplicate telemetry
+    bad_ticks: int = 0  # non-finite or backwards tick times
+    refused: int = 0  # operator requests answered with a reason
+    internal_errors: int = 0  # IllegalTransition raised inside tick (a bug, never a crash)
+    plan_errors: int = 0  # flight plans flightplan refused (PlanError)
+    predict_errors: int = 0  # pulls ballistics refused (ValueError): no trajectory shown
+
+
+@dataclass(slots=True)
 class Options:
     """Operator-switchable pointing options (SetOptionsRequest)."""
 
@@ -65,8 +77,7 @@ class CoreState:
         self.grip_closed = False
         self.pull_armed = False  # aiming needs |D| inside the deadband once after each HOVER entry
         self.off_spot = False  # holding away from p_des after stale inputs
-        self.plan_errors = 0
-        self.predict_errors = 0
+        self.counters = CoreCounters()
 
     def fire(self, t_s: float, event: Event) -> None:
         """Take ``event`` (IllegalTransition when the table has no such pair)."""
@@ -109,7 +120,7 @@ class CoreState:
             return predict(self.p_des, displacement_m, cfg.ballistics, cfg.slingshot.gain_k,
                            self.arena, self.obstacles(), model)
         except ValueError:
-            self.predict_errors += 1
+            self.counters.predict_errors += 1
             return None
 
     def obstacles(self) -> tuple[Sphere, ...]:

@@ -13,6 +13,7 @@ import asyncio
 import logging
 import socket
 import struct
+import sys
 from collections.abc import AsyncIterator, Callable
 
 from ..config import MocapConfig
@@ -43,9 +44,10 @@ class UdpMocapReceiver:
     """A MocapSource on one UDP socket. Use ``await start()`` (or ``async with``) first.
 
     ``port=0`` binds an ephemeral port (see :attr:`port`). With ``multicast_group`` set the
-    socket binds ``("", port)`` and joins the group on the interface whose address is ``host``
-    ("0.0.0.0" = the default one). ``queue_size=0`` disables :meth:`frames` for callers that
-    only use ``on_frame``. :meth:`frames` is meant for a single consumer.
+    socket binds ``(group, port)`` and joins the group on the interface whose address is
+    ``host`` ("0.0.0.0" = the default one). ``queue_size=0`` disables :meth:`frames` for
+    callers that only use ``on_frame``. :meth:`frames` is meant for a single consumer.
+    Callbacks run inside the datagram callback: they must be quick and must not raise.
     """
 
     def __init__(
@@ -91,7 +93,8 @@ class UdpMocapReceiver:
         sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM, socket.IPPROTO_UDP)
         try:
             sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
-            sock.bind(("", self._requested_port))
+            # Binding the group (not "") receives only its traffic; Windows cannot bind a group.
+            sock.bind(("" if sys.platform == "win32" else self.multicast_group, self._requested_port))
             interface = self.host or "0.0.0.0"
             mreq = _MREQ.pack(socket.inet_aton(self.multicast_group), socket.inet_aton(interface))
             sock.setsockopt(socket.IPPROTO_IP, socket.IP_ADD_MEMBERSHIP, mreq)

@@ -20,7 +20,9 @@ BODIES_PER_DATAGRAM = (MAX_DATAGRAM_BYTES - 5) // vicon.ITEM_BYTES  # 13
 
 
 class ViconEmitter:
-    def __init__(self, mocap: MocapConfig, rng: random.Random, noise_m: float = POSITION_NOISE_M) -> None:
+    def __init__(
+        self, mocap: MocapConfig, rng: random.Random, noise_m: float = POSITION_NOISE_M
+    ) -> None:
         self._names = {"drone": mocap.drone_body, "hand": mocap.hand_body, "holder": mocap.holder_body}
         self._rng = rng
         self._noise_m = noise_m
@@ -42,4 +44,5 @@ class ViconEmitter:
     def _noisy(self, pose: Pose) -> Pose:
         gauss, sigma = self._rng.gauss, self._noise_m
         x, y, z = pose.position_m
-        return Pose((x + gauss(0.0, sigma), y + gauss(0.0, sigma), z + gauss(0.0, sigma)), pose.orientation)
+        noisy_m = (x + gauss(0.0, sigma), y + gauss(0.0, sigma), z + gauss(0.0, sigma))
+        return Pose(noisy_m, pose.orientation)

@@ -33,6 +33,7 @@ from .quad import Demand
 from .world import World
 
 LAND_SETTLE_S = 0.3  # after the descent, motors idle this long on the floor, then stop
+HL_COMMANDER_RATE_HZ = 100.0  # the Crazyflie evaluates its high-level commander at 100 Hz
 FLOOR_Z_M = 0.0
 
 
@@ -95,6 +96,7 @@ class SimFirmware:
         self._motors_on = False
         self._latched = False
         self._motion: _Motion = _Hold(world.drone_position_m)
+        self._cached: tuple[_Motion, int, tuple[Vec3, Vec3, Vec3]] | None = None
         self._hold_integral = False
         self._grip_closed = False
         self._motors_off_at_s = math.inf
@@ -156,5 +158,13 @@ class SimFirmware:
             self._motors_on, self._motors_off_at_s = False, math.inf
         if not self._motors_on:
             return Demand(False, self._world.drone_position_m, grip_closed=self._grip_closed)
-        position_m, velocity_mps, accel_mps2 = self._motion.at(t_s)
+        position_m, velocity_mps, accel_mps2 = self._evaluate(t_s)
         return Demand(True, position_m, velocity_mps, accel_mps2, self._hold_integral, self._grip_closed)
+
+    def _evaluate(self, t_s: float) -> tuple[Vec3, Vec3, Vec3]:
+        """The motion at the last commander tick, held between ticks (as the firmware does)."""
+        tick = math.floor(t_s * HL_COMMANDER_RATE_HZ + 1e-9)
+        cached = self._cached
+        if cached is None or cached[0] is not self._motion or cached[1] != tick:
+            cached = self._cached = (self._motion, tick, self._motion.at(tick / HL_COMMANDER_RATE_HZ))
+        return cached[2]

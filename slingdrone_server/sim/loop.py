@@ -22,7 +22,9 @@ _EPS_S = 1e-9
 
 
 class SimWorld:
-    def __init__(self, config: SlingDroneConfig, user: ScriptedUser | InteractiveUser | None = None) -> None:
+    def __init__(
+        self, config: SlingDroneConfig, user: ScriptedUser | InteractiveUser | None = None
+    ) -> None:
         self.config = config
         self.world = World(config)
         self.firmware = SimFirmware(self.world)

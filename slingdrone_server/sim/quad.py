@@ -134,7 +134,8 @@ class Quadrotor:
         lag = min(1.0, dt_s / ATTITUDE_TAU_S)
         self.body_z = _normalized(add(self.body_z, scale(sub(target_z, self.body_z), lag)))
         # Mellinger: collective thrust is the wanted force projected on the current body Z.
-        self.thrust_n = min(self._max_thrust_n, max(0.0, dot(wanted, self.body_z)))  # type: ignore[arg-type]
+        thrust_n = dot(wanted, self.body_z)  # type: ignore[arg-type]
+        self.thrust_n = min(self._max_thrust_n, max(0.0, thrust_n))
 
     def _floor_contact(self, motors_on: bool) -> None:
         if self.position_m[2] > 0.0:

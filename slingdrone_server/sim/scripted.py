@@ -131,7 +131,9 @@ class ScriptedUser:
 
     # ----- helpers -----
 
-    def _enter(self, phase: Phase, t_s: float, duration_s: float = 0.0, move: SmoothMove | None = None) -> None:
+    def _enter(
+        self, phase: Phase, t_s: float, duration_s: float = 0.0, move: SmoothMove | None = None
+    ) -> None:
         self.phase, self._phase_t0_s, self._duration_s, self._since_s = phase, t_s, duration_s, None
         if move is not None:
             self._move = move
@@ -178,7 +180,8 @@ class ScriptedUser:
             return
         self._aim = self._choose_aim(world)
         if self._aim is not None:
-            self._enter(Phase.REACH, t_s, REACH_S, SmoothMove(world.hand_target_m, self._hanging_grip_m(world), t_s, REACH_S))
+            reach = SmoothMove(world.hand_target_m, self._hanging_grip_m(world), t_s, REACH_S)
+            self._enter(Phase.REACH, t_s, REACH_S, reach)
 
     def _reach(self, t_s: float, dt_s: float, world: World) -> None:
         self._follow_move(t_s, world, grasping=False)
@@ -270,7 +273,8 @@ class ScriptedUser:
         since_release_s = t_s - aim.release_t_s
         if aim.departed and back_s >= RETURN_STEADY_S:
             held = world.holding
-            self._finish(t_s, world, "success" if held == aim.target else "empty" if held is None else "wrong_object")
+            outcome = "success" if held == aim.target else "empty" if held is None else "wrong_object"
+            self._finish(t_s, world, outcome)
         elif not aim.departed and since_release_s >= NO_FLIGHT_S:
             self._finish(t_s, world, "no_flight")
         elif since_release_s >= ATTEMPT_TIMEOUT_S:

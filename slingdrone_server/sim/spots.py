@@ -30,7 +30,8 @@ class SpotSampler:
         self._hover_m = config.slingshot.hover_m
         self._ballistics = config.ballistics
         self._gain_k = config.slingshot.gain_k
-        self._min_pull_m = config.slingshot.deadband_m + config.slingshot.hysteresis_m + PULL_MARGIN_M
+        s = config.slingshot
+        self._min_pull_m = s.deadband_m + s.hysteresis_m + PULL_MARGIN_M
         self._height_m = config.grab.object_radius_m
         margin_m = config.arena.geofence_margin_m + config.grab.search_side_m + config.grab.object_radius_m
         self._arena = Box("arena", config.arena.min_m, config.arena.max_m).shrunk(margin_m)

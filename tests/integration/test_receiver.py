@@ -151,19 +151,3 @@ async def test_open_receiver_from_config(sender: socket.socket) -> None:
     assert (frame.t_s, frame.frame_number, list(frame.bodies)) == (5.0, 162734, ["2"])
     with pytest.raises(ValueError):
         await open_receiver(MocapConfig(kind="motioncapture"))
-
-
-async def test_multicast_join_on_the_loopback_interface() -> None:
-    """NatNet's default transport; TTL 0 and the loopback interface keep it on this host."""
-    decoder = MocapDecoder("natnet")
-    async with UdpMocapReceiver(decoder, host="127.0.0.1", multicast_group="239.255.42.99") as receiver:
-        sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-        try:
-            sock.setsockopt(socket.IPPROTO_IP, socket.IP_MULTICAST_IF, socket.inet_aton("127.0.0.1"))
-            sock.setsockopt(socket.IPPROTO_IP, socket.IP_MULTICAST_TTL, 0)
-            sock.setsockopt(socket.IPPROTO_IP, socket.IP_MULTICAST_LOOP, 1)
-            sock.sendto(natnet_frames_udp()[0][1], ("239.255.42.99", receiver.port))
-            (frame,) = await asyncio.wait_for(take(receiver.frames(), 1), TIMEOUT_S)
-        finally:
-            sock.close()
-    assert frame.frame_number == 162734

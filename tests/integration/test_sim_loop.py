@@ -1,4 +1,4 @@
-"""The whole loop in one process, no sockets: sim → Vicon bytes → decoder → core → SimLink → firmware.
+"""The whole loop in one process, no sockets: sim → Vicon → decoder → core → SimLink → firmware.
 
 This is the daemon's simulated master loop in miniature: one virtual clock, mocap decoded
 from the very datagrams the emitter would send, telemetry through the link's iterator, the
@@ -112,7 +112,9 @@ async def test_flipping_the_drone_fires_the_tilt_emergency_stop() -> None:
     assert estop.to_mode is Mode.ESTOP and "tilt" in estop.reason
     assert estop.t_s - flip_t_s < 0.1  # within a few frames of the upset
     assert [type(c) for c in loop.commands].count(EmergencyStop) == 1
-    assert loop.sim.firmware.estop_latched and not loop.sim.world.motors_on
+    assert loop.sim.firmware.estop_latched
+    await loop.step()
+    assert not loop.sim.world.motors_on
     await loop.run_until(lambda: loop.t_s >= flip_t_s + 2.0, limit_s=30.0)
     assert loop.sim.world.drone_position_m[2] == 0.0  # fell and stays down
     assert not loop.sim.world.motors_on
@@ -165,7 +167,8 @@ async def test_grab_scenario_brings_back_the_aimed_object() -> None:
     print(
         f"\ngrab: {summary} in {loop.t_s:.0f} s; predicted end vs object centre (xy) mean "
         f"{sum(aim_errors) / len(aim_errors):.3f} max {max(aim_errors):.3f} m; drone at the end "
-        f"vs predicted end mean {sum(flight_errors) / len(flight_errors):.3f} max {max(flight_errors):.3f} m"
+        f"vs predicted end mean {sum(flight_errors) / len(flight_errors):.3f} "
+        f"max {max(flight_errors):.3f} m"
     )
     assert summary["attempts"] == 20
     assert summary.get("success", 0) >= 18

@@ -70,11 +70,13 @@ async def test_scene_shows_drone_and_dashed_trajectory_then_frozen_colour() -> N
             assert _is_dashed(shown)
 
             publisher.current = dataclasses.replace(aiming, trajectory_frozen=True, mode=Mode.RELEASED)
-            frozen = await browser.wait_for_screenshot(
-                page, lambda img: browser.count_near(img, FROZEN_TRAJECTORY_RGB) > MIN_LINE_PIXELS
+            # The same line turns orange (a frame mid-swap may still show some magenta).
+            await browser.wait_for_screenshot(
+                page,
+                lambda img: browser.count_near(img, FROZEN_TRAJECTORY_RGB) > MIN_LINE_PIXELS
+                and browser.count_near(img, TRAJECTORY_RGB) < MIN_LINE_PIXELS / 10,
             )
             await browser.screenshot_rgb(page, "viewer_frozen.png")
-            assert browser.count_near(frozen, TRAJECTORY_RGB) < MIN_LINE_PIXELS / 10
 
 
 def _is_dashed(img: np.ndarray) -> bool:

@@ -6,6 +6,7 @@ import asyncio
 import threading
 
 import pytest
+from playwright.async_api import expect
 
 from slingdrone_server.core.geometry import Vec3
 from slingdrone_server.core.requests import EmergencyStopRequest, SetOptionsRequest
@@ -46,9 +47,7 @@ async def test_a_refused_toggle_shows_why_and_snaps_back() -> None:
             request = await sink.wait_for(lambda r: isinstance(r, SetOptionsRequest))
             assert request == SetOptionsRequest(ball_mode=True)
             await page.get_by_text("SetOptions: refused: not while flying a trajectory").wait_for(timeout=30_000)
-            await page.wait_for_function(
-                "() => !document.querySelector('input[type=checkbox]:checked')", timeout=30_000
-            )
+            await expect(checkbox).not_to_be_checked(timeout=30_000)
 
 
 async def test_let_go_releases_the_hand() -> None:

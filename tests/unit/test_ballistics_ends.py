@@ -19,7 +19,7 @@ CFG = BallisticsConfig()
 K = 95.0
 HOVER = (0.0, 0.0, 1.0)
 ARENA = Box("arena", (-2.5, -2.5, 0.0), (2.5, 2.5, 5.0))
-LOB = (-0.04, 0.01, -0.03)  # up and toward +x
+LOB = (-0.025, 0.005, -0.02)  # up and toward +x, lands inside the arena
 
 
 def _point_on_path(pull, fraction: float) -> tuple[float, float, float]:
@@ -65,12 +65,16 @@ def test_first_object_along_the_path_wins() -> None:
 
 
 def test_grazing_hit_between_coarse_samples_is_found() -> None:
-    center = np.array(_point_on_path(LOB, 0.5))
-    # a small sphere whose surface passes 3 mm below the path: only a fine search sees it
-    sphere = Sphere("pebble", tuple((center - np.array([0.0, 0.0, 0.017])).tolist()), 0.02)
-    traj = predict(HOVER, LOB, CFG, K, ARENA, [sphere])
+    flight = quadratic_flight(HOVER, v0_from_displacement(LOB, K), drag_per_m(CFG), CFG.gravity_mps2)
+    t_mid = 0.5 * flight.descent_time_s(0.0)
+    point, velocity = flight.positions([t_mid])[0], flight.velocities([t_mid])[0]
+    side = np.cross(velocity, (0.0, 0.0, 1.0))
+    side /= np.linalg.norm(side)  # horizontal, across the path: the path does not curve this way
+    # a 20 mm pebble the path enters 3 mm deep (a chord the 60 coarse samples step over)
+    graze = Sphere("pebble", tuple((point + 0.017 * side).tolist()), 0.02)
+    traj = predict(HOVER, LOB, CFG, K, ARENA, [graze])
     assert traj.hit_object == "pebble"
-    miss = Sphere("pebble", tuple((center - np.array([0.0, 0.0, 0.021])).tolist()), 0.02)
+    miss = Sphere("pebble", tuple((point + 0.021 * side).tolist()), 0.02)
     assert predict(HOVER, LOB, CFG, K, ARENA, [miss]).end is EndKind.FLOOR
 
 

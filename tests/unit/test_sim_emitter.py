@@ -66,7 +66,8 @@ def test_flipped_drone_shows_its_tilt_in_the_datagram() -> None:
 
 def test_many_bodies_are_split_across_datagrams_of_one_frame() -> None:
     objects = tuple(SimObject(f"obj{i}", (i * 0.2 - 1.0, 1.0, 0.05)) for i in range(12))
-    config = replace(CONFIG, "sim.objects", [{"name": o.name, "position_m": list(o.position_m)} for o in objects])
+    as_toml = [{"name": o.name, "position_m": list(o.position_m)} for o in objects]
+    config = replace(CONFIG, "sim.objects", as_toml)
     sim = hovering(config)
     datagrams = sim.mocap_datagrams(5.01)
     assert len(datagrams) == 2  # 15 bodies > 13 per 1024-byte datagram

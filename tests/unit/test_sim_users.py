@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 import random
+from collections.abc import Callable
 
 import pytest
 
@@ -36,13 +37,16 @@ def approach_mps(sim: SimWorld) -> float:
     return -dot(sim.world.drone_velocity_mps, d) / norm(d) if norm(d) > 0.0 else 0.0
 
 
-def run_until(sim: SimWorld, done: object, limit_s: float = 120.0) -> list[tuple[float, str, float, float]]:
+Row = tuple[float, str, float, float]
+
+
+def run_until(sim: SimWorld, done: Callable[[SimWorld], bool], limit_s: float = 120.0) -> list[Row]:
     """Step in 10 ms; rows (t, phase, |D − aim|, approach speed) until ``done(sim)``."""
     user = sim.user
     assert isinstance(user, ScriptedUser)
     rows = []
     t = sim.t_s
-    while not done(sim):  # type: ignore[operator]
+    while not done(sim):
         t += 0.01
         sim.step_to(t)
         aim = user.current_aim_m
@@ -123,13 +127,14 @@ def test_spots_are_reachable_apart_and_inside_the_arena() -> None:
     sampler = SpotSampler(CONFIG, random.Random(3))
     placed: list[tuple[float, float, float]] = []
     inner = 2.5 - CONFIG.arena.geofence_margin_m - CONFIG.grab.search_side_m
+    aiming_threshold_m = CONFIG.slingshot.deadband_m + CONFIG.slingshot.hysteresis_m
     angles = []
     for _ in range(8):
         found = sampler.sample(placed)
         assert found is not None
         spot, pull = found
         assert sampler.aim(spot) == pull
-        assert pull[2] <= 0.0 and norm(pull) > CONFIG.slingshot.deadband_m + CONFIG.slingshot.hysteresis_m
+        assert pull[2] <= 0.0 and norm(pull) > aiming_threshold_m
         assert all(math.hypot(spot[0] - o[0], spot[1] - o[1]) >= MIN_SEPARATION_M for o in placed)
         assert abs(spot[0]) < inner and abs(spot[1]) < inner
         assert spot[2] == CONFIG.grab.object_radius_m

@@ -223,7 +223,7 @@ def test_no_trajectory_means_no_launch() -> None:
     d = Driver(config(slingshot={"gain_k": 0.0})).take_off()  # ballistics refuses k = 0
     d.pull = pull_and_release(THROW_D, d.t_s)
     d.run_until_mode(Mode.RELEASED, 3.0)
-    assert d.snapshots[-1].trajectory is None and d.core.predict_errors > 0
+    assert d.snapshots[-1].trajectory is None and d.core.counters.predict_errors > 0
     d.run_until_mode(Mode.HOVER, 1.0)
     assert d.log[-1].reason.endswith("but no trajectory to fly")
     assert d.sent(FlyTrajectory) == []
@@ -271,3 +271,10 @@ def test_drone_position_and_velocity_in_the_snapshot() -> None:
     assert snap.drone == Pose(P_DES) and norm(sub(snap.drone.position_m, snap.hover_m)) == 0.0
     assert snap.drone_velocity_mps == (0.0, 0.0, 0.0)
     assert snap.health.mocap_ok and snap.health.mocap_rate_hz == pytest.approx(100.0, rel=0.05)
+
+
+def test_the_first_aiming_snapshot_already_has_a_trajectory() -> None:
+    d = Driver().take_off()
+    d.pull = lambda t: (0.05, 0.0, -0.02)
+    d.run_until_mode(Mode.SLINGSHOT, 1.0)
+    assert d.snapshots[-1].mode is Mode.SLINGSHOT and d.snapshots[-1].trajectory is not None

@@ -137,4 +137,6 @@ def test_unknown_pointing_is_refused() -> None:
     d = reach(Mode.HOVER)
     assert d.request(SetOptionsRequest(pointing="laser")) == (
         "pointing 'laser': choose one of slingshot, linear")
-    assert d.core.options.pointing == "slingshot"
+    assert d.request(SetOptionsRequest(ball_mode="yes")) == (  # type: ignore[arg-type]
+        "placement_mode and ball_mode must be true, false or None")
+    assert d.core.options.pointing == "slingshot" and not d.core.options.ball_mode

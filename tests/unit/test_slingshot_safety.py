@@ -219,7 +219,9 @@ def test_bad_telemetry_is_counted() -> None:
     core.feed_telemetry(Telemetry(0.5, P_DES))  # older
     core.feed_telemetry(Telemetry(math.nan, P_DES))
     core.feed_telemetry("telemetry")  # type: ignore[arg-type]
-    assert core.counters.bad_inputs == 4
+    core.feed_telemetry(Telemetry(2.0, P_DES, battery_v=None))  # type: ignore[arg-type]
+    core.feed_telemetry(Telemetry(2.0, (0.0, 0.0), battery_v=3.7))  # type: ignore[arg-type]
+    assert core.counters.bad_inputs == 6
     assert core.tick(1.1).health.telemetry_age_s == pytest.approx(0.1)
 
 
@@ -229,7 +231,7 @@ def test_zero_displacement_while_aiming_is_safe() -> None:
     d.core.feed_mocap(t, {"drone": Pose(P_DES)})  # |D| = 0 exactly
     snap = d.core.tick(t)
     assert snap.mode is Mode.HOVER and snap.displacement_norm_m == 0.0
-    assert d.core.predict_errors == 1  # ballistics refused a pull with no direction
+    assert d.core.counters.predict_errors == 1  # ballistics refused a pull with no direction
 
 
 def test_unknown_and_malformed_requests_are_refused() -> None:

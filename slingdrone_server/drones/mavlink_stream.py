@@ -1,0 +1,71 @@
+"""The one task that streams SET_POSITION_TARGET_LOCAL_NED: a motion while it moves, then a hold.
+
+Replacing the motion cancels the old sampling task and sends the new motion's first
+setpoint at once. ``since_s`` is when the current uninterrupted stream began: PX4 wants
+more than a second of it before it accepts OFFBOARD.
+"""
+
+from __future__ import annotations
+
+import asyncio
+from typing import Any
+
+from ..errors import CommandRejected
+from .mavlink_setpoints import Motion, Setpoint, is_finite_setpoint, ned_fields
+from .mavlink_wire import MavlinkLinkStats, VehicleId, mav2
+
+HOLD_RATE_HZ = 10.0  # PX4 drops OFFBOARD below 2 Hz; 10 Hz rides through lost packets
+
+
+class SetpointStream:
+    def __init__(
+        self, mav: Any, vehicle: VehicleId, stats: MavlinkLinkStats, move_rate_hz: float, t0_s: float
+    ) -> None:
+        self._mav = mav
+        self._target = (vehicle.system, vehicle.component)
+        self._stats = stats
+        self._move_period_s = 1.0 / move_rate_hz
+        self._t0_s = t0_s  # time_boot_ms counts from here
+        self._task: asyncio.Task[None] | None = None
+        self.since_s: float | None = None
+        self.last: Setpoint | None = None
+
+    def set(self, motion: Motion) -> None:
+        """Stream ``motion`` from now; a non-finite first sample is refused, the old one kept."""
+        first = motion.sample(0.0)
+        if first is not None and not is_finite_setpoint(first):
+            raise CommandRejected(f"{motion.name}: non-finite setpoint {first}")
+        loop = asyncio.get_running_loop()
+        if self._task is not None:
+            self._task.cancel()
+        else:
+            self.since_s = loop.time()
+        self._send(first)
+        self._task = loop.create_task(self._run(motion, loop.time()))
+
+    def stop(self) -> None:
+        if self._task is not None:
+            self._task.cancel()
+        self._task = None
+        self.since_s = None
+
+    async def _run(self, motion: Motion, start_s: float) -> None:
+        loop = asyncio.get_running_loop()
+        while True:
+            moving = loop.time() - start_s < motion.duration_s
+            await asyncio.sleep(self._move_period_s if moving else 1.0 / HOLD_RATE_HZ)
+            self._send(motion.sample(min(loop.time() - start_s, motion.duration_s)))
+
+    def _send(self, target: Setpoint | None) -> None:
+        if target is None:
+            return
+        if not is_finite_setpoint(target):
+            self._stats.invalid_setpoints += 1
+            return
+        boot_ms = int((asyncio.get_running_loop().time() - self._t0_s) * 1000) & 0xFFFFFFFF
+        mask, *fields = ned_fields(target)
+        self._mav.set_position_target_local_ned_send(
+            boot_ms, *self._target, mav2.MAV_FRAME_LOCAL_NED, mask, *fields, 0.0
+        )
+        self.last = target
+        self._stats.setpoints_sent += 1
