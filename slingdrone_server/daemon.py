@@ -76,10 +76,12 @@ class Daemon:
         drone = frame.bodies.get(self.config.mocap.drone_body)
         if drone is not None:
             self.sender.submit(ExternalPose(frame.t_s, drone))
+        self._send_commands()  # a tilt e-stop fires on the sample, not at the next tick
 
     def on_telemetry(self, tel: Telemetry) -> None:
         self.stats.telemetry_samples += 1
         self.core.feed_telemetry(tel)
+        self._send_commands()
         if self._on_telemetry is not None:
             self._on_telemetry(tel)
 
@@ -102,10 +104,14 @@ class Daemon:
         if wait_for_link:
             await self.sender.flush()
 
+    def tick_at(self, t_s: float) -> None:
+        """Run one tick at exactly ``t_s``: replay reproduces a recording's tick times bit for bit."""
+        self._tick(t_s)
+        self._next_tick_s = t_s + self._period_s
+
     def _tick(self, t_s: float) -> None:
         snapshot = self.core.tick(t_s)
-        for cmd in self.core.commands_to_send():
-            self.sender.submit(cmd)
+        self._send_commands()
         transitions = self.core.transitions()
         for tr in transitions:
             log.info("%.3f %s -> %s: %s", tr.t_s, tr.from_mode.value, tr.to_mode.value, tr.reason)
@@ -117,6 +123,10 @@ class Daemon:
                 out.publish(snapshot, transitions)
             except Exception:  # an output bug must not stop flight control
                 log.exception("output %s failed to publish", type(out).__name__)
+
+    def _send_commands(self) -> None:
+        for cmd in self.core.commands_to_send():
+            self.sender.submit(cmd)
 
     def _command_sent(self, cmd: DroneCommand) -> None:
         if self._on_command is not None:

@@ -22,6 +22,7 @@ from websockets.asyncio.client import connect
 
 from ..config import SlingDroneConfig, replace
 from ..core.geometry import Pose, Vec3
+from ..core.requests import OperatorRequest
 from ..core.snapshot import Health, Mode, Snapshot, Transition
 from ..core.trajectory_types import EndKind, Trajectory
 from ..outputs.base import RequestSink
@@ -140,6 +141,40 @@ async def running_feed(config: SlingDroneConfig, sink: RequestSink,
         yield output
     finally:
         await output.stop()
+
+
+@dataclass
+class LiveFeed:
+    """A started FeedOutput fed by a 30 Hz producer, recording what reached its request sink."""
+
+    host: str
+    port: int
+    output: FeedOutput
+    producer: Producer
+    requests: list[OperatorRequest] = field(default_factory=list)
+    refusal: str | None = None  # what the stand-in core answers every request with
+
+
+@asynccontextmanager
+async def live_feed(config: SlingDroneConfig, rate_hz: float = 30.0) -> AsyncIterator[LiveFeed]:
+    holder: list[LiveFeed] = []
+
+    def sink(request: OperatorRequest) -> str | None:
+        holder[0].requests.append(request)
+        return holder[0].refusal
+
+    async with running_feed(config, sink) as output:
+        feed = LiveFeed(config.feed.host, output.port, output,
+                        Producer(lambda s: output.publish(s, ()), rate_hz))
+        holder.append(feed)
+        task = asyncio.create_task(feed.producer.run(), name="feed-producer")
+        try:
+            yield feed
+        finally:
+            crashed = task.done()  # publish() must never raise, whatever clients sent
+            task.cancel()
+            if crashed:
+                await task  # re-raises the producer's error
 
 
 async def _client(url: str, seconds: float, latencies_ms: list[float]) -> None:

@@ -3,8 +3,8 @@
 Both sides build the same 60-sample :class:`Trajectory` to the floor for every pull on a grid
 (|D| 21–100 mm, directions spread over the whole sphere: up, sideways and downward pulls).
 The baseline is ``reference_quadratic`` (RK45, rtol = atol = 1e-6, floor event), timed in the
-same run, interleaved with the fast path repeat by repeat so load changes hit both alike.
-Reported: median (and best) time per trajectory, their ratio, and the largest landing
+same run, interleaved with the fast path chunk by chunk so load changes hit both alike.
+Reported: best (and median) time per trajectory, their ratio, and the largest landing
 difference. ``landing_*`` repeats the race for the landing point alone (no 60 samples).
 """
 
@@ -41,23 +41,37 @@ def _grid(quick: bool) -> list[Pull]:
     return pulls
 
 
-def _per_call_us(fn: Callable[[Pull], object], pulls: list[Pull]) -> float:
-    start = time.perf_counter()
-    for pull in pulls:
-        fn(pull)
-    return 1e6 * (time.perf_counter() - start) / len(pulls)
+_CHUNK = 8  # pulls timed together: short enough that most chunks run without preemption
 
 
 def _race(fast: Callable[[Pull], object], slow: Callable[[Pull], object], pulls: list[Pull],
           repeats: int) -> dict[str, float]:
-    fast_us, slow_us = [], []
+    """Per-call µs of both, timed in small chunks, fast and slow alternating chunk by chunk.
+
+    ``*_us`` sums each chunk's best time over the repeats (the machine is shared: noise only
+    ever adds time, so the best is the cleanest estimate); ``*_us_median`` is the median
+    of the whole-grid time over repeats.
+    """
+    chunks = [pulls[i : i + _CHUNK] for i in range(0, len(pulls), _CHUNK)]
+    times: dict[str, list[list[float]]] = {"fast": [], "slow": []}
     for _ in range(repeats):
-        fast_us.append(_per_call_us(fast, pulls))
-        slow_us.append(_per_call_us(slow, pulls))
-    fast_med, slow_med = statistics.median(fast_us), statistics.median(slow_us)
-    return {"reference_us": slow_med, "fast_us": fast_med, "speedup": slow_med / fast_med,
-            "reference_us_min": min(slow_us), "fast_us_min": min(fast_us),
-            "speedup_min": min(slow_us) / min(fast_us)}
+        rows: dict[str, list[float]] = {"fast": [], "slow": []}
+        for chunk in chunks:
+            for name, fn in (("fast", fast), ("slow", slow)):
+                start = time.perf_counter()
+                for pull in chunk:
+                    fn(pull)
+                rows[name].append(time.perf_counter() - start)
+        for name, row in rows.items():
+            times[name].append(row)
+    out: dict[str, float] = {}
+    for name, key in (("fast", "fast_us"), ("slow", "reference_us")):
+        best = sum(min(column) for column in zip(*times[name]))
+        out[key] = 1e6 * best / len(pulls)
+        out[key + "_median"] = 1e6 * statistics.median(sum(row) for row in times[name]) / len(pulls)
+    out["speedup"] = out["reference_us"] / out["fast_us"]
+    out["speedup_median"] = out["reference_us_median"] / out["fast_us_median"]
+    return out
 
 
 def run(quick: bool) -> dict[str, Any]:
@@ -72,19 +86,19 @@ def run(quick: bool) -> dict[str, Any]:
     def slow(pull: Pull) -> Vec3:
         return reference_quadratic(start, pull, cfg, gain_k).end_m
 
-    def fast_landing(pull: Pull) -> np.ndarray:
-        flight = quadratic_flight(start, v0_from_displacement(pull, gain_k), c, g)
-        return flight.positions([flight.descent_time_s(0.0)])[0]
+    def fast_landing(pull: Pull) -> Vec3 | None:
+        return quadratic_flight(start, v0_from_displacement(pull, gain_k), c, g).crossing_m(0.0)
 
     def slow_landing(pull: Pull) -> np.ndarray:
         flight = integrate(quadratic_rhs(cfg), start, v0_from_displacement(pull, gain_k), cfg.max_flight_time_s)
         return flight.positions([flight.floor_time_s])[0]
 
     error_m = max(math.dist(fast(p), slow(p)) for p in pulls)
-    result: dict[str, Any] = {**_race(fast, slow, pulls, 3 if quick else 7),
+    repeats = 3 if quick else 9
+    result: dict[str, Any] = {**_race(fast, slow, pulls, repeats),
                               "max_landing_error_m": error_m, "trajectories": len(pulls),
-                              "sample_points": cfg.sample_points}
-    landing = _race(fast_landing, slow_landing, pulls, 3 if quick else 7)
+                              "sample_points": cfg.sample_points, "repeats": repeats}
+    landing = _race(fast_landing, slow_landing, pulls, repeats)
     result.update({f"landing_{key}": value for key, value in landing.items()})
     return result
 
@@ -93,7 +107,7 @@ def describe(result: dict[str, Any]) -> list[str]:
     return [
         f"{result['trajectories']} pulls, {result['sample_points']}-sample trajectories to the floor:",
         f"closed form {result['fast_us']:.1f} us vs solve_ivp RK45 {result['reference_us']:.0f} us "
-        f"per trajectory: {result['speedup']:.1f}x (best-of: {result['speedup_min']:.1f}x)",
+        f"per trajectory: {result['speedup']:.1f}x (medians: {result['speedup_median']:.1f}x)",
         f"landing point only: {result['landing_fast_us']:.1f} us vs {result['landing_reference_us']:.0f} us: "
         f"{result['landing_speedup']:.1f}x",
         f"max landing difference {1000 * result['max_landing_error_m']:.3f} mm",

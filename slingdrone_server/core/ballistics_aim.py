@@ -23,7 +23,7 @@ import math
 from scipy.optimize import brentq, minimize_scalar
 
 from ..config import BallisticsConfig
-from .ballistics_closed import drag_v0_times_t, quadratic_flight
+from .ballistics_closed import drag_distance_m, drag_v0_times_t, quadratic_flight
 from .ballistics_ode import drag_per_m
 from .ballistics_path import finite_vec3
 from .geometry import Vec3
@@ -128,11 +128,6 @@ def reachable_range_m(
     if not math.isfinite(fall_s):
         raise ValueError("with no gravity a horizontal throw never descends to the target height")
     diagonal = gain_k * deadband_m / math.sqrt(2.0)
-    near = math.sqrt(2.0) * _drag_distance_m(diagonal * fall_s, drag_per_m(cfg))
-    far = _drag_distance_m(gain_k * max_pull_m * fall_s, drag_per_m(cfg))
+    near = math.sqrt(2.0) * drag_distance_m(diagonal * fall_s, drag_per_m(cfg))
+    far = drag_distance_m(gain_k * max_pull_m * fall_s, drag_per_m(cfg))
     return (near, far)
-
-
-def _drag_distance_m(v0_times_t: float, drag_per_m: float) -> float:
-    """Distance a drag-only axis covers: the inverse of :func:`drag_v0_times_t`."""
-    return v0_times_t if drag_per_m == 0.0 else math.log1p(drag_per_m * v0_times_t) / drag_per_m

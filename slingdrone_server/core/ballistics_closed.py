@@ -62,29 +62,31 @@ class QuadraticFlight:
     def _drag_positions(self, t: np.ndarray) -> np.ndarray:
         c, g, t_up = self.drag_per_m, self.gravity_mps2, self.t_up_s
         (vx, vy, w0), inv_c = self.v0_mps, 1.0 / c
-        rows = np.empty((4 if t_up > 0.0 else 3, t.size))
+        rising = t_up > 0.0
+        rows = np.empty((4 if rising else 3, t.size))  # x, y, z (and the rising part of z)
         scale = [math.copysign(inv_c, vx), math.copysign(inv_c, vy), -inv_c, inv_c]
-        if g == 0.0:  # z is a drag-only axis too
+        if g == 0.0:  # z is a drag-only axis too: all three rows are ln(1 + c|v0|t)
             np.multiply.outer((c * abs(vx), c * abs(vy), c * abs(w0)), t, out=rows[:3])
             scale[2] = math.copysign(inv_c, w0)
         else:
-            np.multiply.outer((c * abs(vx), c * abs(vy)), t, out=rows[:2])
-            # falling: z = z_start_of_fall − vt·τ − log1p(((1 − u)/2)·expm1(−2kτ))/c, which equals
-            # − ln(cosh kτ + u·sinh kτ)/c without overflow, rounding error ~ε·vt·τ
+            # falling: z = z_fall − vt·τ − log1p(((1 − u)/2)·expm1(−2kτ))/c, which equals
+            # z_fall − ln(cosh kτ + u·sinh kτ)/c without overflow, rounding error ~ε·vt·τ
             k, vt = self._rate_per_s, self.terminal_speed_mps
-            tau = t if t_up == 0.0 else np.maximum(t - t_up, 0.0)
-            np.multiply(tau, -2.0 * k, out=rows[2])
+            tau = np.maximum(t - t_up, 0.0) if rising else t
+            np.multiply.outer((c * abs(vx), c * abs(vy), -2.0 * k), t, out=rows[:3])
+            if rising:
+                np.multiply(tau, -2.0 * k, out=rows[2])
+                s = np.minimum(t, t_up) * k  # log1p(sin s·(tan θ0 − tan(s/2))) = ln(cos(θ0 − s)/cos θ0)
+                np.multiply(np.sin(s), (w0 / vt) - np.tan(0.5 * s), out=rows[3])
             np.expm1(rows[2], out=rows[2])
             rows[2] *= 0.5 * (1.0 - self.fall_speed_mps / vt)
-            if t_up > 0.0:  # rising: log1p(sin s·(tan θ0 − tan(s/2))) = ln(cos(θ0 − s)/cos θ0)
-                s = np.minimum(t, t_up) * k
-                np.multiply(np.sin(s), (w0 / vt) - np.tan(0.5 * s), out=rows[3])
         np.log1p(rows, out=rows)
-        rows *= np.array(scale[: len(rows)])[:, None]
-        rows[:3] += np.array(self.start_m)[:, None]
+        coef = np.array((scale[: len(rows)], [*self.start_m, 0.0][: len(rows)]))
+        rows *= coef[0][:, None]
+        rows += coef[1][:, None]
         if g != 0.0:
             rows[2] -= vt * tau
-            if t_up > 0.0:
+            if rising:
                 rows[2] += rows[3]
         return rows[:3].T
 
@@ -108,6 +110,16 @@ class QuadraticFlight:
             rise = vt * np.tan(math.atan(w0 / vt) - k * np.minimum(t, t_up))
             out[2] = np.where(t <= t_up, rise, out[2])
         return out.T
+
+    def crossing_m(self, z_m: float) -> Vec3 | None:
+        """Where the flight passes height ``z_m`` going down (None: never); scalar math only."""
+        t_s = self.descent_time_s(z_m)
+        if not math.isfinite(t_s):
+            return None
+        (x0, y0, _), (vx, vy, _) = self.start_m, self.v0_mps
+        c = self.drag_per_m
+        return (x0 + math.copysign(drag_distance_m(abs(vx) * t_s, c), vx),
+                y0 + math.copysign(drag_distance_m(abs(vy) * t_s, c), vy), z_m)
 
     def descent_time_s(self, z_m: float) -> float:
         """When the flight passes height ``z_m`` going down; inf if it never does."""
@@ -161,3 +173,8 @@ def drag_v0_times_t(distance_m: float, drag_per_m: float) -> float:
     if drag_per_m == 0.0:
         return distance_m
     return math.expm1(drag_per_m * distance_m) / drag_per_m
+
+
+def drag_distance_m(v0_times_t: float, drag_per_m: float) -> float:
+    """Distance a drag-only axis covers for a given v0·t: the inverse of :func:`drag_v0_times_t`."""
+    return v0_times_t if drag_per_m == 0.0 else math.log1p(drag_per_m * v0_times_t) / drag_per_m

@@ -108,15 +108,15 @@ def _root_s(path: Path, barrier: Barrier, t_in_s: float, t_out_s: float) -> floa
 
 @functools.lru_cache(maxsize=16)
 def _unit_grid(n: int) -> np.ndarray:
-    grid = np.linspace(0.0, 1.0, n)
+    """0 … 1 in n steps, plus a spare slot (for the apex time)."""
+    grid = np.append(np.linspace(0.0, 1.0, n), 0.0)
     grid.flags.writeable = False
     return grid
 
 
 def _times(n: int, t_end_s: float, t_apex_s: float) -> np.ndarray:
     """n uniform sample times over [0, t_end], then the apex time as an (n+1)-th entry."""
-    out = np.empty(n + 1)
-    np.multiply(_unit_grid(n), t_end_s, out=out[:n])
+    out = _unit_grid(n) * t_end_s
     out[n] = t_apex_s
     return out
 

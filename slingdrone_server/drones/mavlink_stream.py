@@ -54,7 +54,11 @@ class SetpointStream:
         while True:
             moving = loop.time() - start_s < motion.duration_s
             await asyncio.sleep(self._move_period_s if moving else 1.0 / HOLD_RATE_HZ)
-            self._send(motion.sample(min(loop.time() - start_s, motion.duration_s)))
+            elapsed_s = loop.time() - start_s
+            target = motion.sample(min(elapsed_s, motion.duration_s))
+            if target is not None and elapsed_s >= motion.duration_s:
+                target = target.held()  # the motion is over: position and yaw only
+            self._send(target)
 
     def _send(self, target: Setpoint | None) -> None:
         if target is None:

@@ -55,10 +55,6 @@ class FeedOutput:
             raise RuntimeError("FeedOutput.port is known only after start()")
         return int(self._server.sockets[0].getsockname()[1])
 
-    @property
-    def host(self) -> str:
-        return self._cfg.host
-
     async def start(self) -> None:
         # compression=None: each frame is encoded once for every client; per-client deflate
         # would cost CPU per client per frame for little gain on a LAN.

@@ -86,9 +86,9 @@ class ViewerOutput:
         server = viser.ViserServer(host=cfg.host, port=cfg.port, label="SlingDrone", verbose=False)
         lo, hi = self._config.arena.min_m, self._config.arena.max_m
         size_m = max(hi[0] - lo[0], hi[1] - lo[1])
-        # From outside a floor corner, a bit above head height, looking at the hover height.
-        server.initial_camera.position = (hi[0] + 0.15 * size_m, lo[1] - 0.15 * size_m, lo[2] + 0.5 * size_m)
-        server.initial_camera.look_at = ((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, lo[2] + 0.7)
+        # From outside a floor corner, above head height, looking at p_des (where the action is).
+        server.initial_camera.position = (hi[0] + 0.3 * size_m, lo[1] - 0.3 * size_m, lo[2] + 0.55 * size_m)
+        server.initial_camera.look_at = self._config.slingshot.hover_m
         return server
 
     def _add_gizmo(self, server: viser.ViserServer) -> Node:

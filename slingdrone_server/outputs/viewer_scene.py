@@ -38,6 +38,7 @@ BALL_RGB: Rgb = (230, 30, 30)
 ARENA_RGB: Rgb = (110, 110, 110)
 
 TRAJECTORY_THICKNESS_PX = 3.0
+MAX_OBJECTS = 64  # scene nodes are never removed, so bound how many a mocap stream can create
 _HIDDEN_POINTS = np.zeros((1, 2, 3), dtype=np.float32)
 
 
@@ -123,6 +124,11 @@ class SceneView:
 
     def __init__(self, scene: viser.SceneApi, config: SlingDroneConfig) -> None:
         self._scene = scene
+        # No HDRI environment: its prefiltering stalls a GPU-less browser for seconds, and
+        # flat default lighting keeps the scene's colours close to the palette above.
+        scene.configure_environment_map(None)
+        scene.configure_default_lights(True, cast_shadow=False)
+        scene.add_light_ambient("/ambient", intensity=1.2)  # so no side of a sphere goes black
         self._object_radius_m = config.grab.object_radius_m
         self._dash_m = config.ballistics.dash_length_m
         self._add_arena(config)
@@ -149,6 +155,7 @@ class SceneView:
         self._objects: dict[str, Node] = {}
         self.trajectory_updates = 0  # how many times new trajectory points were sent
         self.bad_trajectories = 0  # trajectories dropped because their points were unusable
+        self.dropped_objects: set[str] = set()  # object names beyond MAX_OBJECTS, not drawn
 
     def _add_arena(self, config: SlingDroneConfig) -> None:
         lo, hi = config.arena.min_m, config.arena.max_m
@@ -215,6 +222,8 @@ class SceneView:
     def _update_objects(self, objects: Mapping[str, Pose], target: str | None, held: str | None) -> None:
         for name, pose in objects.items():
             node = self._objects.get(name) or self._add_object(name)
+            if node is None:
+                continue
             node.show(pose.position_m)
             node.set_color(HELD_OBJECT_RGB if name == held else TARGET_OBJECT_RGB if name == target else OBJECT_RGB)
         if len(objects) != len(self._objects):
@@ -222,11 +231,16 @@ class SceneView:
                 if name not in objects:
                     node.set_visible(False)
 
-    def _add_object(self, name: str) -> Node:
+    def _add_object(self, name: str) -> Node | None:
+        if len(self._objects) >= MAX_OBJECTS:  # a flood of unknown mocap bodies: stop adding
+            self.dropped_objects.add(name)
+            return None
         # Paths use an index, not the mocap name: a body name may contain '/' or spaces.
         path = f"/objects/o{len(self._objects)}"
         node = Node(self._scene.add_icosphere(path, radius=self._object_radius_m, color=OBJECT_RGB), OBJECT_RGB)
-        self._scene.add_label(f"{path}/label", name, position=(0.0, 0.0, self._object_radius_m + 0.03))
+        self._scene.add_label(
+            f"{path}/label", name, position=(0.0, 0.0, self._object_radius_m + 0.02), anchor="bottom-center"
+        )
         self._objects[name] = node
         return node
 

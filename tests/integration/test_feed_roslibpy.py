@@ -11,50 +11,30 @@ import asyncio
 import json
 import random
 from collections.abc import AsyncIterator, Callable
-from dataclasses import dataclass, field
 from typing import Any
 
 import pytest
 import roslibpy
 import websockets
 
-from slingdrone_server.bench.feed_load import Producer, delivered_ratio, loopback_config, running_feed
+from slingdrone_server.bench.feed_load import (
+    LiveFeed,
+    delivered_ratio,
+    live_feed,
+    loopback_config,
+)
 from slingdrone_server.core.geometry import Pose
-from slingdrone_server.core.requests import EmergencyStopRequest, HandPoseInput, OperatorRequest, TakeOffRequest
-from slingdrone_server.outputs.feed import FeedOutput
+from slingdrone_server.core.requests import EmergencyStopRequest, HandPoseInput, TakeOffRequest
 from slingdrone_server.outputs.feed_schema import STATE, TRAJECTORY, Time
 
 TOKEN = "headset-token"
 TIMEOUT_S = 30.0
 
 
-@dataclass
-class Feed:
-    host: str
-    port: int
-    output: FeedOutput
-    producer: Producer
-    requests: list[OperatorRequest] = field(default_factory=list)
-    refusal: str | None = None  # what the fake core answers
-
-
 @pytest.fixture
-async def feed_endpoint() -> AsyncIterator[Feed]:
-    holder: dict[str, Feed] = {}
-
-    def sink(request: OperatorRequest) -> str | None:
-        holder["feed"].requests.append(request)
-        return holder["feed"].refusal
-
-    async with running_feed(loopback_config(token=TOKEN), sink) as output:
-        producer = Producer(lambda s: output.publish(s, ()))
-        holder["feed"] = Feed("127.0.0.1", output.port, output, producer)
-        task = asyncio.create_task(producer.run())
-        try:
-            yield holder["feed"]
-        finally:
-            assert not task.done(), task  # publish() must never raise, whatever clients sent
-            task.cancel()
+async def feed_endpoint() -> AsyncIterator[LiveFeed]:
+    async with live_feed(loopback_config(token=TOKEN)) as feed:
+        yield feed
 
 
 class Inbox:
@@ -81,7 +61,7 @@ class Inbox:
         await asyncio.wait_for(loop(), timeout_s)
 
 
-async def connect(feed: Feed) -> roslibpy.Ros:
+async def connect(feed: LiveFeed) -> roslibpy.Ros:
     ros = roslibpy.Ros(feed.host, feed.port, transport="asyncio")
     await asyncio.to_thread(ros.run, TIMEOUT_S)
     return ros
@@ -97,7 +77,7 @@ async def call(ros: roslibpy.Ros, service: str, args: dict[str, Any]) -> dict[st
     return await asyncio.to_thread(svc.call, roslibpy.ServiceRequest(args), None, None, TIMEOUT_S)
 
 
-async def test_state_and_trajectory_arrive_once_per_producer_tick(feed_endpoint: Feed) -> None:
+async def test_state_and_trajectory_arrive_once_per_producer_tick(feed_endpoint: LiveFeed) -> None:
     inbox = Inbox()
     ros = await connect(feed_endpoint)
     try:
@@ -117,7 +97,7 @@ async def test_state_and_trajectory_arrive_once_per_producer_tick(feed_endpoint:
     assert any(len(p["poses"]) == 30 for p in paths) and any(not p["poses"] for p in paths)
 
 
-async def test_services_emergency_stop_free_flight_needs_token(feed_endpoint: Feed) -> None:
+async def test_services_emergency_stop_free_flight_needs_token(feed_endpoint: LiveFeed) -> None:
     ros = await connect(feed_endpoint)
     try:
         assert (await call(ros, "/slingdrone/emergency_stop", {}))["success"] is True
@@ -135,7 +115,7 @@ async def test_services_emergency_stop_free_flight_needs_token(feed_endpoint: Fe
                                       TakeOffRequest()]
 
 
-async def test_hand_pose_publish_reaches_the_core(feed_endpoint: Feed) -> None:
+async def test_hand_pose_publish_reaches_the_core(feed_endpoint: LiveFeed) -> None:
     ros = await connect(feed_endpoint)
     try:
         hand = roslibpy.Topic(ros, "/slingdrone/hand/pose", "geometry_msgs/PoseStamped")
@@ -151,9 +131,7 @@ async def test_hand_pose_publish_reaches_the_core(feed_endpoint: Feed) -> None:
 
 
 async def test_without_a_configured_token_flight_services_are_off() -> None:
-    requests: list[OperatorRequest] = []
-    async with running_feed(loopback_config(), lambda r: requests.append(r)) as output:
-        feed = Feed("127.0.0.1", output.port, output, Producer(lambda s: None))
+    async with live_feed(loopback_config()) as feed:
         ros = await connect(feed)
         try:
             with pytest.raises(roslibpy.core.ServiceException, match="no feed token"):
@@ -161,8 +139,8 @@ async def test_without_a_configured_token_flight_services_are_off() -> None:
             assert (await call(ros, "/slingdrone/emergency_stop", {}))["success"] is True
         finally:
             await asyncio.to_thread(ros.close)
-        assert output.stats.refused == 1
-    assert requests == [EmergencyStopRequest(source="feed")]
+        assert feed.output.stats.refused == 1
+    assert feed.requests == [EmergencyStopRequest(source="feed")]
 
 
 # --- fuzz: malformed frames from several clients while a good client keeps receiving -------
@@ -262,7 +240,7 @@ async def raw_tcp_garbage(host: str, port: int, rng: random.Random) -> None:
     writer.close()
 
 
-async def test_fuzzed_server_keeps_serving_a_good_client(feed_endpoint: Feed) -> None:
+async def test_fuzzed_server_keeps_serving_a_good_client(feed_endpoint: LiveFeed) -> None:
     inbox = Inbox()
     ros = await connect(feed_endpoint)
     roslibpy.Topic(ros, STATE, "slingdrone_msgs/State").subscribe(inbox.callback(STATE))

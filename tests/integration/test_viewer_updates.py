@@ -17,6 +17,7 @@ from slingdrone_server.config import replace
 from slingdrone_server.core.ballistics import dashed_segments
 from slingdrone_server.core.geometry import Pose, Vec3
 from slingdrone_server.core.snapshot import Mode
+from slingdrone_server.outputs.viewer_scene import HELD_OBJECT_RGB, MAX_OBJECTS, OBJECT_RGB, TARGET_OBJECT_RGB
 from tests.integration.viewer_support import (
     ViserWireClient,
     is_type,
@@ -28,6 +29,10 @@ from tests.integration.viewer_support import (
 )
 
 REPLAY_DONE = is_type("ReplayDoneMessage")
+
+
+def visibility(node: str, visible: bool):
+    return lambda m: m["type"] == "SetSceneNodeVisibilityMessage" and m["name"] == node and m["visible"] is visible
 
 
 def position_of(node: str, position_m: Vec3):
@@ -115,16 +120,14 @@ async def test_bad_values_hide_the_node_instead_of_crashing() -> None:
     )
     async with running_viewer(config) as viewer, ViserWireClient(viewer.url) as client:
         await client.wait_for(REPLAY_DONE)
+        mark = len(client.messages)
         viewer.publish(make_snapshot(config, 0.0, trajectory=good), ())
-        await client.wait_for(lambda m: m["type"] == "SetSceneNodeVisibilityMessage" and m["name"] == "/drone")
+        await client.wait_for(visibility("/drone", True), since=mark)
+        await client.wait_for(visibility("/trajectory", True), since=mark)
+        mark = len(client.messages)
         viewer.publish(snapshot, ())
-        hidden = await client.wait_for(
-            lambda m: m["type"] == "SetSceneNodeVisibilityMessage" and m["name"] == "/trajectory" and not m["visible"]
-        )
-        drone_hides = [
-            m for m in client.messages if m["type"] == "SetSceneNodeVisibilityMessage" and m["name"] == "/drone"
-        ]
-        assert hidden and drone_hides[-1]["visible"] is False
+        await client.wait_for(visibility("/drone", False), since=mark)
+        await client.wait_for(visibility("/trajectory", False), since=mark)
         assert viewer.scene.bad_trajectories == 1
 
 
@@ -153,3 +156,36 @@ async def test_dragging_the_gizmo_moves_the_hand_on_the_daemon_loop() -> None:
         hand_m = (0.3, 0.3, 0.8)
         viewer.publish(make_snapshot(config, 0.0, hand=Pose(hand_m)), ())
         await client.wait_for(position_of(name, hand_m))
+
+
+async def test_the_object_the_trajectory_hits_is_highlighted_and_the_held_one_marked() -> None:
+    config = viewer_config()
+    steady = make_snapshot(config, 0.0)
+    async with running_viewer(config) as viewer, ViserWireClient(viewer.url) as client:
+        await client.wait_for(REPLAY_DONE)
+        viewer.publish(steady, ())
+        label = await client.wait_for(lambda m: m["type"] == "LabelMessage" and m["props"]["text"] == "cube")
+        sphere = label["name"].removesuffix("/label")
+
+        def colour_of(rgb: tuple[int, int, int]):
+            return lambda m: (
+                m["type"] == "SceneNodeUpdateMessage" and m["name"] == sphere and tuple(m["updates"].get("color", ())) == rgb
+            )
+
+        for snapshot, rgb in (
+            (dataclasses.replace(steady, target_object="cube"), TARGET_OBJECT_RGB),
+            (dataclasses.replace(steady, holding="cube"), HELD_OBJECT_RGB),
+            (steady, OBJECT_RGB),
+        ):
+            mark = len(client.messages)
+            viewer.publish(snapshot, ())
+            await client.wait_for(colour_of(rgb), since=mark)
+
+
+async def test_a_flood_of_mocap_bodies_is_bounded_not_drawn_forever() -> None:
+    config = viewer_config()
+    bodies = {f"junk{i}": Pose((0.01 * i, 0.0, 0.05)) for i in range(MAX_OBJECTS + 36)}
+    async with running_viewer(config) as viewer:
+        viewer.publish(make_snapshot(config, 0.0, objects=bodies), ())
+        viewer.publish(make_snapshot(config, 0.1, objects=bodies), ())
+        assert viewer.scene.dropped_objects == {f"junk{i}" for i in range(MAX_OBJECTS, MAX_OBJECTS + 36)}

@@ -183,11 +183,14 @@ class ViserWireClient:
             self.messages.extend(decode_frame(frame))
             self._changed.set()
 
-    async def wait_for(self, predicate: Callable[[WireMessage], bool], timeout_s: float = 30.0) -> WireMessage:
-        """The first message (already received or still to come) that satisfies ``predicate``."""
+    async def wait_for(
+        self, predicate: Callable[[WireMessage], bool], since: int = 0, timeout_s: float = 30.0
+    ) -> WireMessage:
+        """The first message from index ``since`` on (received or still to come) that
+        satisfies ``predicate``; ``since=len(client.messages)`` waits for a new one."""
 
         async def poll() -> WireMessage:
-            seen = 0
+            seen = since
             while True:
                 for message in self.messages[seen:]:
                     if predicate(message):

@@ -29,7 +29,7 @@ def _landing(pull):
 def _crossing(start, pull, z_m):
     """Where the throw passes height ``z_m`` going down (closed form, exact)."""
     flight = quadratic_flight(start, v0_from_displacement(pull, K), drag_per_m(CFG), CFG.gravity_mps2)
-    return tuple(flight.positions([flight.descent_time_s(z_m)])[0].tolist())
+    return flight.crossing_m(z_m)
 
 
 @pytest.mark.parametrize("target", [(1.2, 0.0, 0.0), (-0.5, 1.0, 0.0), (1.6, 0.4, 0.0), (-2.0, -2.5, 0.0)])
@@ -51,10 +51,12 @@ def test_far_target_tilts_the_throw_up_at_full_pull() -> None:
     assert lob.apex_m[2] > HOVER[2]
 
 
-@pytest.mark.parametrize("target", [(1.5, 0.0, 1.3), (6.0, -2.0, 1.3)], ids=["near: gentlest", "far: full pull"])
-def test_target_above_the_drone_needs_an_upward_throw_that_descends_onto_it(target) -> None:
+@pytest.mark.parametrize(("target", "full_pull"), [((1.5, 0.0, 1.3), False), ((6.0, -2.0, 1.3), True)],
+                         ids=["near: gentlest throw", "far: full pull"])
+def test_target_above_the_drone_needs_an_upward_throw_that_descends_onto_it(target, full_pull) -> None:
     pull = aim_displacement(HOVER, target, CFG, K, DEADBAND, MAX_PULL)
     assert pull is not None and pull[2] < 0.0 and DEADBAND < norm(pull) <= MAX_PULL + 1e-12
+    assert (norm(pull) == pytest.approx(MAX_PULL, rel=1e-9)) == full_pull
     assert math.dist(_crossing(HOVER, pull, target[2]), target) < 1e-3
     traj = predict(HOVER, pull, CFG, K, OPEN_ARENA, [Sphere("target", target, 0.02)])
     assert traj.end is EndKind.OBJECT and traj.apex_m[2] > target[2]

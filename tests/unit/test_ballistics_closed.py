@@ -155,3 +155,13 @@ def test_property_drag_only_slows_and_the_path_is_continuous(dx, dy, dz, height)
     # velocity is the derivative of position (central differences, interior samples)
     dt = t[1] - t[0]
     np.testing.assert_allclose((p[2:] - p[:-2]) / (2 * dt), v[1:-1], atol=1e-4 + 1e-3 * dt)
+
+
+def test_scalar_crossing_agrees_with_the_vectorised_path() -> None:
+    for pull in ((-0.05, 0.02, -0.04), (0.03, -0.06, 0.02)):
+        traj = predict(HOVER, pull, CFG, K, OPEN_ARENA)
+        flight = quadratic_flight(HOVER, traj.v0_mps, drag_per_m(CFG), CFG.gravity_mps2)
+        assert flight.crossing_m(0.0) == pytest.approx(traj.end_m, abs=1e-12)
+        t_half = flight.descent_time_s(0.5)
+        assert flight.crossing_m(0.5) == pytest.approx(tuple(flight.positions([t_half])[0]), abs=1e-12)
+    assert quadratic_flight(HOVER, (1.0, 0.0, 0.0), drag_per_m(CFG), CFG.gravity_mps2).crossing_m(1.5) is None

@@ -6,6 +6,7 @@ import math
 
 import pytest
 
+from slingdrone_server.config import SlingDroneConfig
 from slingdrone_server.core.flightplan import plan_search_square, plan_trajectory
 from slingdrone_server.core.geometry import Pose, norm, quat_from_euler_xyz, sub
 from slingdrone_server.core.mission import pick_point
@@ -27,8 +28,12 @@ P_DES = (0.0, 0.0, 1.0)
 
 
 def noisy_pull(norm_m: float, noise_m: float, t0: float):
-    """|D| = norm_m ± noise_m along x, a 7 Hz wobble: a pull sitting at one distance."""
-    return lambda t: (norm_m + noise_m * math.sin(2 * math.pi * 7 * (t - t0)), 0.0, 0.0)
+    """|D| = norm_m ± noise_m along x: a pull sitting at one distance, wandering at 0.5 Hz.
+
+    (A fast wobble of several mm is indistinguishable from a release at the paper's soft
+    gains — the leash low-passes a real hand's tremor to well under a millimetre.)
+    """
+    return lambda t: (norm_m + noise_m * math.sin(2 * math.pi * 0.5 * (t - t0)), 0.0, 0.0)
 
 
 # ----- take-off -----
@@ -91,20 +96,23 @@ def test_hysteresis_no_flicker_at_the_deadband() -> None:
     d.run(t0 + 2.5)
     assert d.mode is Mode.SLINGSHOT
     assert d.log[-1].reason == "pull: |D|=0.040 m > δd+h=0.025 m"
-    d.pull = lambda t: (0.040 - 0.05 * (t - t0 - 2.5), 0.0, 0.0)  # slowly in to 20 mm
-    d.run(t0 + 2.9)
-    d.pull = noisy_pull(0.020, 0.004, t0)
-    d.run(t0 + 4.5)
+    slow_mps = 0.5 * SlingDroneConfig().slingshot.release_speed_mps
+    in_s = 0.020 / slow_mps
+    d.pull = lambda t: (0.040 - slow_mps * (t - t0 - 2.5), 0.0, 0.0)  # slowly in to 20 mm
+    d.run(t0 + 2.5 + in_s)
+    d.pull = noisy_pull(0.020, 0.004, t0 + 2.5 + in_s)  # continues from where the move ended
+    t1 = t0 + 4.5 + in_s
+    d.run(t1)
     assert d.mode is Mode.SLINGSHOT and len(d.log) == 3  # stays aiming, no flicker
     assert d.sent(HoverAt)[-1] == HoverAt(P_DES, reset_integral=True)
     assert d.sent(HoverAt).count(HoverAt(P_DES, reset_integral=True)) == 1  # once on entry
-    start = d.pull(t0 + 4.5)
-    d.pull = lambda t: (start[0] + (0.010 - start[0]) * min(1.0, t - t0 - 4.5), 0.0, 0.0)
-    d.run(t0 + 5.6)
+    start = d.pull(t1)
+    d.pull = lambda t: (start[0] + (0.010 - start[0]) * min(1.0, t - t1), 0.0, 0.0)
+    d.run(t1 + 1.1)
     assert d.modes()[-1] is Mode.HOVER
     assert d.log[-1].reason.startswith("pull ended: |D|=0.01")
     assert d.log[-1].reason.endswith(" m < δd−h=0.015 m")
-    assert d.log[-1].t_s > t0 + 4.5
+    assert d.log[-1].t_s > t1
     assert d.sent(HoverAt)[-1] == HoverAt(P_DES)  # integral terms back on
 
 

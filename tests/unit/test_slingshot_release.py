@@ -7,6 +7,7 @@ from collections.abc import Callable
 
 import pytest
 
+from slingdrone_server.config import SlingDroneConfig
 from slingdrone_server.core.fusion import BodyTracker
 from slingdrone_server.core.geometry import Pose, norm, sub
 from slingdrone_server.core.release import AimSample, ReleaseDetector
@@ -157,13 +158,16 @@ def test_core_tremor_keeps_aiming() -> None:
 
 
 def test_core_slow_re_aim_then_slow_return_never_releases() -> None:
+    """Inward moves at half of δv (however far) are re-aiming, not a release."""
     d = aiming_driver()
     t0 = d.t_s
+    slow_mps = 0.5 * SlingDroneConfig().slingshot.release_speed_mps
     far, near = (0.12, 0.0, -0.02), (0.04, 0.0, -0.01)
+    in_s, back_s = norm(sub(far, near)) / slow_mps, norm(near) / slow_mps
     d.pull = lambda t: (ramp((0, 0, 0), far, t0, 0.5, t) if t < t0 + 1.0
-                        else ramp(far, near, t0 + 1.0, 0.8, t) if t < t0 + 2.5
-                        else ramp(near, (0, 0, 0), t0 + 2.5, 0.5, t))
-    d.run(t0 + 3.5)
+                        else ramp(far, near, t0 + 1.0, in_s, t) if t < t0 + 1.5 + in_s
+                        else ramp(near, (0, 0, 0), t0 + 1.5 + in_s, back_s, t))
+    d.run(t0 + 2.5 + in_s + back_s)
     assert d.modes()[-2:] == [Mode.SLINGSHOT, Mode.HOVER]
     assert d.log[-1].reason.startswith("pull ended: |D|=")
     assert Mode.RELEASED not in d.modes()

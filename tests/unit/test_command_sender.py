@@ -1,0 +1,88 @@
+"""CommandSender: order kept, e-stop jumps the queue, poses never pile up, failures counted."""
+
+from __future__ import annotations
+
+import asyncio
+
+from slingdrone_server.core.geometry import Pose
+from slingdrone_server.core.vehicle import DroneCommand, EmergencyStop, ExternalPose, HoverAt, Land
+from slingdrone_server.daemon_commands import CommandSender
+from slingdrone_server.errors import CommandRejected
+
+
+class SlowLink:
+    """A link whose sends take until the test releases them (like a trajectory upload)."""
+
+    def __init__(self) -> None:
+        self.sent: list[DroneCommand] = []
+        self.gate = asyncio.Event()
+        self.gate.set()
+
+    async def send(self, cmd: DroneCommand) -> None:
+        if not isinstance(cmd, EmergencyStop):
+            await self.gate.wait()
+        if isinstance(cmd, Land):
+            raise CommandRejected("not flying")
+        self.sent.append(cmd)
+
+
+def pose(t_s: float) -> ExternalPose:
+    return ExternalPose(t_s, Pose((t_s, 0.0, 1.0)))
+
+
+async def test_commands_keep_their_order() -> None:
+    link = SlowLink()
+    sender = CommandSender(link)  # type: ignore[arg-type]
+    sender.start()
+    cmds = [HoverAt((0.0, 0.0, z)) for z in (1.0, 1.1, 1.2)]
+    for c in cmds:
+        sender.submit(c)
+    await sender.flush()
+    assert link.sent == cmds and sender.stats.sent == 3
+    await sender.stop()
+
+
+async def test_emergency_stop_overtakes_a_stuck_command() -> None:
+    link = SlowLink()
+    link.gate.clear()
+    sender = CommandSender(link)  # type: ignore[arg-type]
+    sender.start()
+    sender.submit(HoverAt((0.0, 0.0, 1.0)))
+    sender.submit(EmergencyStop("tilt"))
+    await asyncio.wait_for(_until(lambda: link.sent), 5)
+    assert link.sent == [EmergencyStop("tilt")]
+    link.gate.set()
+    await sender.flush()
+    assert link.sent[-1] == HoverAt((0.0, 0.0, 1.0))
+    await sender.stop()
+
+
+async def test_only_the_newest_pose_waits_behind_a_slow_pose() -> None:
+    link = SlowLink()
+    link.gate.clear()
+    sender = CommandSender(link)  # type: ignore[arg-type]
+    sender.start()
+    for i in range(5):
+        sender.submit(pose(float(i)))
+    link.gate.set()
+    await sender.flush()
+    assert link.sent == [pose(0.0), pose(4.0)]
+    assert sender.stats.poses_superseded == 3
+    await sender.stop()
+
+
+async def test_a_refused_command_is_counted_not_raised() -> None:
+    link = SlowLink()
+    sender = CommandSender(link)  # type: ignore[arg-type]
+    sender.start()
+    sender.submit(Land(2.0))
+    sender.submit(HoverAt((0.0, 0.0, 1.0)))
+    await sender.flush()
+    assert sender.stats.failed == 1 and "not flying" in sender.stats.last_error
+    assert link.sent == [HoverAt((0.0, 0.0, 1.0))]
+    await sender.stop()
+
+
+async def _until(pred) -> None:  # type: ignore[no-untyped-def]
+    while not pred():
+        await asyncio.sleep(0)
