@@ -6,6 +6,14 @@ Lockstep: each 10 ms mocap period the master steps physics, sends the datagrams,
 the receiver has taken them, hands telemetry to the link, then advances the daemon's ticks.
 ``speed=None`` runs as fast as the CPU allows (headless tests, deterministic); a number paces
 the loop to that multiple of wall-clock time (1.0 for the interactive demo).
+
+Behind a real vehicle protocol (a CRTP or MAVLink peer wrapping this sim, reached through
+cflib or pymavlink) two things change, each a keyword: ``push_telemetry=False`` (the vehicle
+reports over its own protocol; the daemon reads ``link.telemetry()`` as in serve) and
+``wall_clock=True`` (those libraries run their own threads in real time, so every stamp —
+mocap frames, telemetry, ticks — is the paced wall time since ``run()`` began, the sim is
+stepped up to it but never ahead, and ticks do not wait for the link: a slow trajectory
+upload must not freeze the world the mocap shows).
 """
 
 from __future__ import annotations
@@ -18,6 +26,7 @@ from .core.geometry import norm, sub
 from .core.requests import TakeOffRequest
 from .core.snapshot import Mode
 from .daemon import Daemon
+from .drones.base import DroneLink
 from .drones.sim import SimLink
 from .sim.loop import SimWorld
 
@@ -31,18 +40,30 @@ class SimRunStats:
     sim_t_s: float = 0.0
     datagrams_sent: int = 0
     datagrams_lost: int = 0
+    datagrams_withheld: int = 0  # sampled while ``mocap_paused``: never sent
     predicted_vs_actual_end_m: list[float] = field(default_factory=list)
 
 
 class SimMaster:
     def __init__(
-        self, sim: SimWorld, daemon: Daemon, link: SimLink, mocap_port: int, speed: float | None
+        self, sim: SimWorld, daemon: Daemon, link: DroneLink, mocap_port: int, speed: float | None,
+        *, push_telemetry: bool = True, wall_clock: bool = False,
     ) -> None:
+        sim_link = link if isinstance(link, SimLink) else None
+        if push_telemetry and sim_link is None:
+            raise TypeError(f"push_telemetry needs the in-process SimLink, not {type(link).__name__}")
+        if wall_clock and speed is None:
+            raise ValueError("wall_clock needs a pace: speed must be a number")
         self.sim = sim
         self.daemon = daemon
         self.link = link
         self.speed = speed
         self.t_s = 0.0
+        self.mocap_paused = False  # fault injection: a dead Vicon (frames sampled, none sent)
+        self._pushed_to = sim_link if push_telemetry else None
+        self._wall_clock = wall_clock
+        self._loop: asyncio.AbstractEventLoop | None = None
+        self._wall0_s = 0.0
         self.stats = SimRunStats()
         self._port = mocap_port
         self._received = 0
@@ -51,7 +72,10 @@ class SimMaster:
         self._flying_to: tuple[float, float, float] | None = None
 
     def now(self) -> float:
-        """The virtual clock every part of the demo is stamped with."""
+        """The clock every part is stamped with: virtual ``t_s``, or the paced wall time."""
+        if self._wall_clock and self._loop is not None:
+            assert self.speed is not None
+            return (self._loop.time() - self._wall0_s) * self.speed
         return self.t_s
 
     def on_datagram(self, _t_s: float, _sender: str, _data: bytes) -> None:
@@ -59,31 +83,45 @@ class SimMaster:
         self._arrived.set()
 
     async def run(self, duration_s: float | None, stop: asyncio.Event) -> None:
-        loop = asyncio.get_running_loop()
         period_s = 1.0 / self.sim.config.mocap.rate_hz
         with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as sock:
             sock.connect(("127.0.0.1", self._port))
             sock.setblocking(False)
-            wall0 = loop.time()
+            self._loop = asyncio.get_running_loop()
+            self._wall0_s = self._loop.time()
             step = 0
             while not stop.is_set() and (duration_s is None or self.t_s < duration_s):
                 step += 1
                 self.t_s = step * period_s
-                await self._send_mocap(sock)
-                for tel in self.sim.telemetry(self.t_s):
-                    self.link.push_telemetry(tel)
-                await self._let_link_drain()
-                self._maybe_take_off()
-                await self.daemon.advance_to(self.t_s, wait_for_link=True)
-                self._watch_flight()
-                if self.speed is not None:
-                    await asyncio.sleep(max(0.0, wall0 + self.t_s / self.speed - loop.time()))
+                if self._wall_clock:
+                    await self._sleep_until(self.t_s)  # the sim never runs ahead of the stamps
+                await self._step(sock)
+                if self.speed is not None and not self._wall_clock:
+                    await self._sleep_until(self.t_s)
                 elif step % YIELD_EVERY_STEPS == 0:
                     await asyncio.sleep(0)
         self.stats.sim_t_s = self.t_s
 
+    async def _step(self, sock: socket.socket) -> None:
+        await self._send_mocap(sock)
+        samples = self.sim.telemetry(self.t_s)  # drained either way: the buffer must not grow
+        if self._pushed_to is not None:
+            for tel in samples:
+                self._pushed_to.push_telemetry(tel)
+            await self._let_link_drain()
+        self._maybe_take_off()
+        await self.daemon.advance_to(self.now(), wait_for_link=not self._wall_clock)
+        self._watch_flight()
+
+    async def _sleep_until(self, t_s: float) -> None:
+        assert self._loop is not None and self.speed is not None
+        await asyncio.sleep(max(0.0, self._wall0_s + t_s / self.speed - self._loop.time()))
+
     async def _send_mocap(self, sock: socket.socket) -> None:
         datagrams = self.sim.mocap_datagrams(self.t_s)
+        if self.mocap_paused:
+            self.stats.datagrams_withheld += len(datagrams)
+            return
         expected = self._received + len(datagrams)
         for data in datagrams:
             sock.send(data)
@@ -98,7 +136,8 @@ class SimMaster:
                 return
 
     async def _let_link_drain(self) -> None:
-        while self.link.pending_telemetry:
+        assert self._pushed_to is not None
+        while self._pushed_to.pending_telemetry:
             await asyncio.sleep(0)
 
     def _maybe_take_off(self) -> None:

@@ -145,6 +145,6 @@ async def run_demo(config: SlingDroneConfig, options: DemoOptions, announce: boo
 
 def _announce(stack: DemoStack) -> None:
     assert stack.receiver is not None
-    text = announce(f"SlingDrone demo ({stack.config.sim.scenario} scenario)", stack.out,
+    text = announce(f"SlingDrone demo ({stack.config.sim.scenario} scenario)", stack.config, stack.out,
                     f"simulated Vicon, UDP to 127.0.0.1:{stack.receiver.port}")
     print(text + "\n  Ctrl-C to stop.", flush=True)

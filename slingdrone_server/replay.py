@@ -24,7 +24,7 @@ from __future__ import annotations
 import asyncio
 import time
 from collections import Counter
-from collections.abc import AsyncIterator
+from collections.abc import AsyncIterator, Callable
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
@@ -119,11 +119,11 @@ class ReplayRun:
         self.source = source
         self.config = config
         self.options = options
-        names = source.prescan.natnet_names if isinstance(source, CaptureSource) and source.prescan else {}
+        prescan = source.prescan if isinstance(source, CaptureSource) else None
         self.decoder = MocapDecoder(
             config.mocap.kind,  # type: ignore[arg-type]
             allowlist=config.mocap.allowlist, max_datagram_bytes=config.mocap.max_datagram_bytes,
-            names=names,
+            names=prescan.natnet_names if prescan else {},
         )
         self.link = ReplayLink()
         self.digest = DigestOutput()
@@ -134,6 +134,7 @@ class ReplayRun:
         self.stream = StreamStats()
         self.progress = Progress(source.fraction)
         self.synthesize = isinstance(source, CaptureSource)
+        self._drone = config.mocap.drone_body
         self.clock_s: float | None = None
         self.first_t_s: float | None = None
         self.last_t_s = 0.0
@@ -148,8 +149,10 @@ class ReplayRun:
     def now(self) -> float:
         return self.clock_s if self.clock_s is not None else 0.0
 
-    async def run(self) -> None:
+    async def run(self, on_started: Callable[[ReplayRun], None] | None = None) -> None:
         await self.daemon.start()
+        if on_started is not None:
+            on_started(self)  # e.g. print the viewer's URL
         wall0 = time.perf_counter()
         try:
             for topic, value in self.source.events():
@@ -214,7 +217,7 @@ class ReplayRun:
             return
         self.stream.on_frame(frame)
         self.daemon.on_mocap_frame(frame)
-        if self.synthesize and not self.takeoff["injected"] and self.config.mocap.drone_body in frame.bodies:
+        if self.synthesize and not self.takeoff["injected"] and self._drone in frame.bodies:
             refusal = self.daemon.request(TakeOffRequest())
             self.takeoff = {"injected": True, "t_s": frame.t_s, "refusal": refusal}
 
@@ -281,10 +284,11 @@ class ReplayRun:
         return [f"drone body {drone!r} never seen (bodies: {', '.join(bodies)}); pass --drone"]
 
 
-async def replay_file(path: str | Path, options: ReplayOptions) -> ReplayRun:
+async def replay_file(path: str | Path, options: ReplayOptions,
+                      on_started: Callable[[ReplayRun], None] | None = None) -> ReplayRun:
     """Replay ``path`` to the end; the run holds the daemon, its stats and the summary."""
     source = open_source(path, options.fmt)
     config = replay_config(source, options)
     run = ReplayRun(source, config, options)
-    await run.run()
+    await run.run(on_started)
     return run

@@ -36,7 +36,7 @@ from .config import SlingDroneConfig, from_dict
 from .errors import ConfigError, SlingDroneError
 from .mocap.decoder import MocapDecoder, MocapKind
 from .mocap.natnet import MessageId
-from .mocap.recordings import RawDatagram, RecordingReader, detect_format
+from .mocap.recordings import MCAP_MAGIC, RawDatagram, RecordingReader, detect_format
 from .outputs import recorder_schema as rs
 
 FORMATS = ("mcap", "pcap", "pcapng", "udp-records")
@@ -62,8 +62,8 @@ class SourceStats:
 
     def as_dict(self) -> dict[str, Any]:
         return {"records": self.records, "bad_records": self.bad_records,
-                "unknown_topics": self.unknown_topics, "skipped": self.skipped, "truncated": self.truncated,
-                "warnings": self.warnings[:10]}
+                "unknown_topics": self.unknown_topics, "skipped": self.skipped,
+                "truncated": self.truncated, "warnings": self.warnings[:10]}
 
 
 class _WholeReads:
@@ -84,6 +84,9 @@ class McapSource:
 
     def __init__(self, path: str | Path) -> None:
         self.path = Path(path)
+        with open(self.path, "rb") as f:
+            if f.read(len(MCAP_MAGIC)) != MCAP_MAGIC:
+                raise ReplayError(f"{self.path}: not an MCAP file (no MCAP magic)")
         self.stats = SourceStats()
         self._size = max(1, os.path.getsize(self.path))
         self._pos = 0

@@ -9,6 +9,7 @@ from __future__ import annotations
 import hashlib
 import math
 import statistics
+import struct
 import sys
 import time
 from collections.abc import Callable, Sequence
@@ -17,56 +18,50 @@ from typing import TextIO
 
 from .core.geometry import Pose
 from .core.snapshot import Snapshot, Transition
-from .core.vehicle import DroneCommand
+from .core.vehicle import DroneCommand, ExternalPose
 from .mocap.base import MocapFrame
 
 ARRIVAL_GAP_PERIODS = 3.0  # an arrival gap longer than this many median periods is a gap
 PROGRESS_EVERY_S = 0.2
-
-
-@dataclass(slots=True)
-class _Welford:
-    """Running mean and variance (numerically stable for a 5 µm spread around 1.4 m)."""
-
-    n: int = 0
-    mean: float = 0.0
-    m2: float = 0.0
-
-    def add(self, x: float) -> None:
-        self.n += 1
-        delta = x - self.mean
-        self.mean += delta / self.n
-        self.m2 += delta * (x - self.mean)
-
-    @property
-    def std(self) -> float:
-        return math.sqrt(self.m2 / self.n) if self.n else 0.0
+_POSE = struct.Struct("<9d")  # sent t_s, pose t_s, position, orientation
 
 
 @dataclass(slots=True)
 class BodyStats:
+    """Count, time span, mean and spread of one body's poses.
+
+    Sums are taken relative to the first position (shifted data), so the variance of a 5 µm
+    jitter around 1.4 m does not drown in rounding; quaternions are sign-aligned (q ≡ −q).
+    """
+
     frames: int = 0
     first_t_s: float = 0.0
     last_t_s: float = 0.0
-    axes: list[_Welford] = field(default_factory=lambda: [_Welford() for _ in range(3)])
+    origin_m: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    sums: list[float] = field(default_factory=lambda: [0.0] * 6)  # Σd and Σd² per axis
+    quat_ref: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 1.0)
     quat_sum: list[float] = field(default_factory=lambda: [0.0] * 4)
-    quat_ref: tuple[float, ...] | None = None
 
     def add(self, t_s: float, pose: Pose) -> None:
+        p, q = pose.position_m, pose.orientation
         if self.frames == 0:
-            self.first_t_s = t_s
+            self.first_t_s, self.origin_m, self.quat_ref = t_s, p, q
         self.frames += 1
         self.last_t_s = t_s
-        for axis, value in zip(self.axes, pose.position_m):
-            axis.add(value)
-        q = pose.orientation
-        if self.quat_ref is None:
-            self.quat_ref = q
-        sign = 1.0 if sum(a * b for a, b in zip(q, self.quat_ref)) >= 0 else -1.0  # q ≡ −q
-        for i, v in enumerate(q):
-            self.quat_sum[i] += sign * v
+        o, s = self.origin_m, self.sums
+        for axis in range(3):
+            d = p[axis] - o[axis]
+            s[axis] += d
+            s[axis + 3] += d * d
+        r, qs = self.quat_ref, self.quat_sum
+        sign = 1.0 if q[0] * r[0] + q[1] * r[1] + q[2] * r[2] + q[3] * r[3] >= 0 else -1.0
+        for i in range(4):
+            qs[i] += sign * q[i]
 
     def summary(self) -> dict[str, object]:
+        n, s = max(1, self.frames), self.sums
+        mean_d = [s[axis] / n for axis in range(3)]
+        std_m = [math.sqrt(max(0.0, s[axis + 3] / n - mean_d[axis] ** 2)) for axis in range(3)]
         span_s = self.last_t_s - self.first_t_s
         q_norm = math.sqrt(sum(v * v for v in self.quat_sum)) or 1.0
         return {
@@ -74,8 +69,8 @@ class BodyStats:
             "rate_hz": round((self.frames - 1) / span_s, 4) if span_s > 0 else 0.0,
             "first_t_s": round(self.first_t_s, 6),
             "last_t_s": round(self.last_t_s, 6),
-            "mean_position_m": [round(a.mean, 7) for a in self.axes],
-            "position_std_m": [round(a.std, 9) for a in self.axes],
+            "mean_position_m": [round(o + d, 7) for o, d in zip(self.origin_m, mean_d)],
+            "position_std_m": [round(v, 9) for v in std_m],
             "mean_orientation": [round(v / q_norm, 7) for v in self.quat_sum],
         }
 
@@ -128,8 +123,8 @@ class StreamStats:
 class DigestOutput:
     """``Output`` hashing every snapshot published and every command sent, in order.
 
-    ``repr`` of the frozen dataclasses prints every float exactly, so equal digests mean
-    bit-identical output streams.
+    ``repr`` of the frozen dataclasses prints every float exactly (ExternalPose: its packed
+    float64s), so equal digests mean bit-identical output streams.
     """
 
     def __init__(self) -> None:
@@ -146,7 +141,11 @@ class DigestOutput:
 
     def add_command(self, t_s: float, cmd: DroneCommand) -> None:
         self.commands += 1
-        self._hash.update(repr((t_s, cmd)).encode())
+        if isinstance(cmd, ExternalPose):  # the 100 Hz bulk: its float64s, packed, are cheaper
+            p = cmd.pose
+            self._hash.update(_POSE.pack(t_s, cmd.t_s, *p.position_m, *p.orientation))
+        else:
+            self._hash.update(repr((t_s, cmd)).encode())
 
     async def stop(self) -> None:
         return None

@@ -20,6 +20,7 @@ from .core.snapshot import Mode
 from .daemon import Daemon
 from .drones.base import make_link
 from .errors import ConfigError, LinkError
+from .mocap.natnet_client import open_natnet
 from .mocap.receiver import open_receiver
 from .wiring import OutputSet, announce, build_outputs
 
@@ -65,6 +66,9 @@ class LiveStack:
             source = await open_motioncapture(cfg.mocap, now=daemon.now)
             daemon.spawn(daemon.consume_mocap(source), "mocap")
             return source
+        if cfg.mocap.kind == "natnet":  # Motive needs the command channel (names, unicast data)
+            return await open_natnet(cfg.mocap, queue_size=0, on_frame=daemon.on_mocap_frame,
+                                     on_datagram=self._on_datagram)
         return await open_receiver(cfg.mocap, queue_size=0, on_frame=daemon.on_mocap_frame,
                                    on_datagram=self._on_datagram)
 
@@ -114,7 +118,7 @@ async def run_serve(config: SlingDroneConfig, record_path: str | None, viewer: b
     try:
         await stack.start()
         mocap = f"{config.mocap.kind} on {config.mocap.host}:{config.mocap.port}"
-        print(announce(f"SlingDrone serve ({config.drone.link} {config.drone.uri})", stack.out, mocap)
+        print(announce(f"SlingDrone serve ({config.drone.link} {config.drone.uri})", config, stack.out, mocap)
               + "\n  Enter = EMERGENCY STOP, Ctrl-C = land and quit.", flush=True)
         stack.watch_keyboard()
         await stack.stop_event.wait()

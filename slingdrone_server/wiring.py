@@ -58,12 +58,13 @@ def build_outputs(
     return out
 
 
-def announce(title: str, outputs: OutputSet, mocap: str) -> str:
+def announce(title: str, config: SlingDroneConfig, outputs: OutputSet, mocap: str) -> str:
     lines = [title]
+    host = config.feed.host
     if outputs.viewer is not None:
         lines.append(f"  viewer:  {outputs.viewer.url}")
     if outputs.feed is not None:
-        lines.append(f"  feed:    ws://{outputs.feed.host}:{outputs.feed.port}  (rosbridge v2)")
-        lines.append(f"  headset: http://{outputs.feed.host}:{outputs.feed.port}/headset/")
+        lines.append(f"  feed:    ws://{host}:{outputs.feed.port}  (rosbridge v2)")
+        lines.append(f"  headset: http://{host}:{outputs.feed.port}/headset/")
     lines.append(f"  mocap:   {mocap}")
     return "\n".join(lines)

@@ -21,9 +21,9 @@ from .ballistics_aim import aim_displacement, reachable_range_m
 from .ballistics_closed import QuadraticFlight, quadratic_flight
 from .ballistics_dash import dashed_segments, resample_arc_length
 from .ballistics_ode import drag_per_m, integrate, paper_rhs, quadratic_rhs
-from .ballistics_path import Path, check_scene, finish, finite_vec3
+from .ballistics_path import Path, check_scene, clear_of, finish, finite_vec3, inside, sampled_trajectory
 from .geometry import Box, Sphere, Vec3, norm
-from .trajectory_types import Trajectory
+from .trajectory_types import EndKind, Trajectory
 
 __all__ = [
     "MODELS", "OPEN_ARENA", "QuadraticFlight", "aim_displacement", "dashed_segments", "drag_per_m",
@@ -67,6 +67,31 @@ def _linear_path(start_m: Vec3, v0_mps: Vec3, _cfg: BallisticsConfig) -> Path:
                 math.inf if vz > 0.0 else 0.0)
 
 
+def _quadratic_to_floor(
+    start_m: Vec3, v0_mps: Vec3, cfg: BallisticsConfig, arena: Box, objects: Sequence[Sphere | Box],
+) -> Trajectory | None:
+    """The quadratic throw with no end search, or None when it needs one (then: :func:`finish`).
+
+    x and y are monotone and z peaks once, so a flight that lands within the time limit with
+    its apex and landing point in the arena stays in it, and inside the box spanned by start,
+    apex and landing point, which no object may reach into.
+    """
+    flight = quadratic_flight(start_m, v0_mps, drag_per_m(cfg), cfg.gravity_mps2)
+    t_floor, n = flight.descent_time_s(0.0), cfg.sample_points
+    rows = flight.sample(n, t_floor) if t_floor <= cfg.max_flight_time_s else None
+    if rows is None:
+        return None
+    rows[2, n - 1] = 0.0  # on the floor to rounding: say so exactly
+    traj = sampled_trajectory("quadratic", start_m, v0_mps, rows[:3], rows[3], EndKind.FLOOR, t_floor,
+                              flight.apex_m(), None)
+    (x0, y0, _), (x1, y1, _), apex = start_m, traj.end_m, traj.apex_m
+    if not (inside(arena, traj.end_m) and inside(arena, apex)):
+        return None
+    if objects and not clear_of(objects, (min(x0, x1), min(y0, y1), 0.0), (max(x0, x1), max(y0, y1), apex[2])):
+        return None
+    return traj
+
+
 _PATHS: dict[str, Callable[[Vec3, Vec3, BallisticsConfig], Path]] = {
     "quadratic": _quadratic_path, "paper": _paper_path, "linear": _linear_path,
 }
@@ -82,8 +107,12 @@ def predict(
         raise ValueError(f"unknown ballistic model {name!r}; choose one of {', '.join(MODELS)}")
     start = finite_vec3("start_m", start_m)
     v0 = v0_from_displacement(displacement_m, gain_k)
-    check_scene(start, arena, objects)
-    return finish(name, start, v0, _PATHS[name](start, v0, cfg), cfg, arena, objects)
+    volumes = tuple(objects)
+    check_scene(start, arena, volumes)
+    fast = _quadratic_to_floor(start, v0, cfg, arena, volumes) if name == "quadratic" else None
+    if fast is not None:
+        return fast
+    return finish(name, start, v0, _PATHS[name](start, v0, cfg), cfg, arena, volumes)
 
 
 def reference_quadratic(

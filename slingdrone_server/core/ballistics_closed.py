@@ -10,18 +10,34 @@ for the tiny drag of the paper's 10 kg virtual ball (c ≈ 2.5e-4 /m) and down t
 nothing overflows for long falls. c = 0 (vacuum) has its own exact branch, g = 0 turns z
 into a drag-only axis like x and y.
 
-This is the 30 Hz hot path, where numpy's per-call overhead dominates for 60 samples: every
-term is brought to the form offset + scale·log1p(argument), so all axes share one ``log1p``.
+For the 30 Hz hot path (:meth:`QuadraticFlight.sample`, 60 uniform samples) numpy's per-call
+overhead dominates, so height is written around the (possibly virtual) apex t_a, z_a:
+z = z_a − log1p(q²)/(2c), q = tan(k(t_a − t)) before it (−ln cos) and sinh(k(t − t_a)) after
+(ln cosh); a throw already falling at u·vt (u < 1) is the tail of one from an apex at
+t_a = −atanh(u)/k. Every axis is then offset + scale·log1p(row): about eight numpy calls in
+all. :meth:`QuadraticFlight.positions` keeps the general form (any times, any drag).
 """
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from .geometry import Vec3
+
+_MAX_FALL_RATIO = 0.9  # sample() handles throws falling at < 0.9·vt (virtual apex well conditioned)
+_MAX_SINH_ARG = 300.0  # sinh² overflows past ≈ 355
+
+
+@functools.lru_cache(maxsize=16)
+def _unit_grid(n: int) -> np.ndarray:
+    """0 … 1 in n steps (read-only, shared by every call)."""
+    grid = np.linspace(0.0, 1.0, n)
+    grid.flags.writeable = False
+    return grid
 
 
 @dataclass(frozen=True, slots=True)
@@ -111,15 +127,61 @@ class QuadraticFlight:
             out[2] = np.where(t <= t_up, rise, out[2])
         return out.T
 
+    def sample(self, n: int, t_end_s: float) -> np.ndarray | None:
+        """Rows x, y, z, t (4, n) at n uniform times over [0, t_end]: the 30 Hz hot path.
+
+        None where its form does not hold (no drag, no gravity, t_end ≤ 0, falling at ≥ 0.9·vt,
+        sinh² overflow): :meth:`positions` then copes.
+        """
+        c, g, t_end = self.drag_per_m, self.gravity_mps2, t_end_s
+        if c == 0.0 or g == 0.0 or not t_end > 0.0:
+            return None
+        (x0, y0, z0), (vx, vy, _) = self.start_m, self.v0_mps
+        k = math.sqrt(g * c)
+        t_a, z_a = self.t_up_s, self.z_fall_m
+        if t_a == 0.0:  # falling from the start: the tail of a throw from a virtual apex
+            u = self.fall_speed_mps * math.sqrt(c / g)
+            if u >= _MAX_FALL_RATIO:
+                return None
+            t_a, z_a = -math.atanh(u) / k, z0 - math.log1p(-u * u) / (2.0 * c)
+        if k * (t_end - t_a) > _MAX_SINH_ARG:
+            return None
+        coef = np.array((c * abs(vx) * t_end, c * abs(vy) * t_end, k * t_end, t_end,
+                         math.copysign(1.0 / c, vx), math.copysign(1.0 / c, vy), -0.5 / c,
+                         x0, y0, z_a)).reshape(10, 1)
+        rows = _unit_grid(n) * coef[:4]
+        q, m = rows[2], min(n, max(0, math.ceil(t_a / t_end * (n - 1))))  # q[:m]: before t_a
+        q -= k * t_a
+        if m:
+            np.tan(q[:m], out=q[:m])
+        if m < n:
+            np.sinh(q[m:], out=q[m:])
+        np.square(q, out=q)
+        xyz = rows[:3]
+        np.log1p(xyz, out=xyz)
+        xyz *= coef[4:7]
+        xyz += coef[7:]
+        q[0] = z0  # exact at the start (the virtual apex rounds)
+        return rows
+
+    def apex_m(self) -> Vec3:
+        """The highest point (the start when the throw does not rise); scalar math only."""
+        if self.t_up_s == 0.0:
+            return self.start_m
+        return (*self._xy_m(self.t_up_s), self.z_fall_m)
+
     def crossing_m(self, z_m: float) -> Vec3 | None:
         """Where the flight passes height ``z_m`` going down (None: never); scalar math only."""
         t_s = self.descent_time_s(z_m)
         if not math.isfinite(t_s):
             return None
+        return (*self._xy_m(t_s), z_m)
+
+    def _xy_m(self, t_s: float) -> tuple[float, float]:
         (x0, y0, _), (vx, vy, _) = self.start_m, self.v0_mps
         c = self.drag_per_m
         return (x0 + math.copysign(drag_distance_m(abs(vx) * t_s, c), vx),
-                y0 + math.copysign(drag_distance_m(abs(vy) * t_s, c), vy), z_m)
+                y0 + math.copysign(drag_distance_m(abs(vy) * t_s, c), vy))
 
     def descent_time_s(self, z_m: float) -> float:
         """When the flight passes height ``z_m`` going down; inf if it never does."""

@@ -8,7 +8,8 @@ position function plus its floor and apex times. The end search is model-indepen
   graze of the ceiling, and within a bracket the exit is the single root of a barrier.
 - objects: sampled on a fine grid (spacing a quarter of the smallest object size), then the
   entry time is refined by Brent's method on the barrier (signed distance) so the end
-  point lies on the surface. A graze shallower than ~size/128 between samples can be missed.
+  point lies on the surface. A graze shallower than ~size/128 between samples can be missed,
+  and the grid is capped at MAX_FINE_SAMPLES, so on a 10 m flight objects under ~1 cm may be.
 """
 
 from __future__ import annotations
@@ -121,9 +122,22 @@ def _times(n: int, t_end_s: float, t_apex_s: float) -> np.ndarray:
     return out
 
 
-def _inside(arena: Box, p: list[float]) -> bool:
-    lo, hi = arena.min_m, arena.max_m
+def inside(box: Box, p: Sequence[float]) -> bool:
+    lo, hi = box.min_m, box.max_m
     return lo[0] <= p[0] <= hi[0] and lo[1] <= p[1] <= hi[1] and lo[2] <= p[2] <= hi[2]
+
+
+def clear_of(objects: Sequence[Sphere | Box], lo: Vec3, hi: Vec3) -> bool:
+    """True when no object reaches into the box lo..hi (a flight inside it cannot hit one)."""
+    for obj in objects:
+        if isinstance(obj, Sphere):
+            p, r = obj.center_m, obj.radius_m
+            gap2 = sum(max(a - v, 0.0, v - b) ** 2 for a, v, b in zip(lo, p, hi))
+            if gap2 <= r * r:
+                return False
+        elif all(a <= ob and oa <= b for a, b, oa, ob in zip(lo, hi, obj.min_m, obj.max_m)):
+            return False
+    return True
 
 
 def _arena_exit_s(path: Path, arena: Box, n: int, t_max_s: float, t_apex_s: float) -> float:
@@ -186,7 +200,7 @@ def finish(
         points[n - 1, 2] = 0.0  # the closed form/event puts it there to rounding; say so exactly
     t_end, hit = t_max, None
     end_point, apex_point = points[n - 1 :].tolist()
-    if not (_inside(arena, end_point) and _inside(arena, apex_point)):
+    if not (inside(arena, end_point) and inside(arena, apex_point)):
         t_end, end = _arena_exit_s(path, arena, n, t_max, t_apex), EndKind.ARENA
     found = _object_hit(path, objects, points[:n], t_end) if objects else None
     if found is not None:
@@ -194,9 +208,21 @@ def finish(
     if t_end != t_max:
         times = _times(n, t_end, min(t_apex, t_end))
         points = path.positions(times)
-    pts = tuple(zip(*points[:n].T.tolist()))
+        apex_point = points[n].tolist()
+    return sampled_trajectory(model, start_m, v0_mps, points[:n].T, times[:n], end, float(t_end),
+                              tuple(apex_point), hit)  # type: ignore[arg-type]
+
+
+def sampled_trajectory(
+    model: str, start_m: Vec3, v0_mps: Vec3, xyz: np.ndarray, times_s: np.ndarray, end: EndKind,
+    flight_time_s: float, apex_m: Vec3, hit: str | None,
+) -> Trajectory:
+    """The :class:`Trajectory` of samples ``xyz`` (3, n) at ``times_s`` (n,): one ``tolist``
+    per array, then ``zip`` (the cheapest way to n tuples of Python floats)."""
+    xs, ys, zs = xyz.tolist()
+    points = tuple(zip(xs, ys, zs))
     return Trajectory(
-        model=model, start_m=start_m, v0_mps=v0_mps, times_s=tuple(times[:n].tolist()),
-        points_m=pts, end=end, end_m=pts[-1], flight_time_s=float(t_end),
-        apex_m=tuple(points[n].tolist()), hit_object=hit,  # type: ignore[arg-type]
+        model=model, start_m=start_m, v0_mps=v0_mps, times_s=tuple(times_s.tolist()),
+        points_m=points, end=end, end_m=points[-1], flight_time_s=flight_time_s, apex_m=apex_m,
+        hit_object=hit,
     )

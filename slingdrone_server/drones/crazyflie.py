@@ -96,6 +96,7 @@ class CrazyflieLink:
         max_speed_mps: float = 1.0,
         grip_param: str = "gripper.closed",
         toc_cache_dir: str | None = None,
+        now: Callable[[], float] | None = None,
     ) -> None:
         if not uri:
             raise ConfigError("drone.uri is empty: e.g. radio://0/80/2M/E7E7E7E7E7, udp://127.0.0.1:19850")
@@ -108,6 +109,7 @@ class CrazyflieLink:
         self._max_speed_mps = max_speed_mps
         self._grip_param = grip_param
         self._toc_cache_dir = toc_cache_dir
+        self._now = now  # telemetry stamps: the daemon's clock when it is not the loop's
         self._executor = ThreadPoolExecutor(max_workers=1, thread_name_prefix="cflib-link")
         self._loop: asyncio.AbstractEventLoop | None = None
         self._cf: Any = None
@@ -199,7 +201,8 @@ class CrazyflieLink:
         if block != STATE_BLOCK or ATTITUDE_BLOCK not in self._latest:
             return
         assert self._loop is not None
-        tel = telemetry_from_log(self._loop.time(), data, self._latest[ATTITUDE_BLOCK])
+        t_s = self._now() if self._now is not None else self._loop.time()
+        tel = telemetry_from_log(t_s, data, self._latest[ATTITUDE_BLOCK])
         self._position_m = tel.position_m
         self.stats.telemetry += 1
         self._put(tel)

@@ -30,10 +30,10 @@ from __future__ import annotations
 import asyncio
 import logging
 import math
-from collections.abc import AsyncIterator
+from collections.abc import AsyncIterator, Callable
 from typing import Any
 
-from ..core.geometry import Vec3, euler_xyz_from_quat, is_finite
+from ..core.geometry import Vec3
 from ..core.vehicle import (
     DroneCommand,
     EmergencyStop,
@@ -52,6 +52,7 @@ from . import mavlink_setpoints as sp
 from . import mavlink_wire as wire
 from .mavlink_commands import CommandChannel
 from .mavlink_stream import SetpointStream
+from .mavlink_view import Event, VehicleView
 from .mavlink_wire import MavlinkLinkStats, mav2
 
 log = logging.getLogger(__name__)
@@ -83,6 +84,7 @@ class MavlinkLink:
         setpoint_rate_hz: float = 50.0,
         source_system: int = GCS_SYSTEM_ID,
         source_component: int = mav2.MAV_COMP_ID_MISSIONPLANNER,
+        now: Callable[[], float] | None = None,
     ) -> None:
         if not uri:
             raise ConfigError("drone.uri is empty: e.g. udpin:0.0.0.0:14540 or /dev/ttyACM0,57600")
@@ -95,23 +97,29 @@ class MavlinkLink:
         self._pose_message = pose_message
         self._setpoint_rate_hz = setpoint_rate_hz
         self._source = (source_system, source_component)
+        self._now = now  # telemetry stamps: the daemon's clock when it is not the loop's
         self._loop: asyncio.AbstractEventLoop | None = None
         self._conn: Any = None
         self._queue: asyncio.Queue[object] = asyncio.Queue(maxsize=_QUEUE_SAMPLES)
         self._lost: LinkLost | None = None
         self._found: asyncio.Future[wire.VehicleId] | None = None
-        self.vehicle: wire.VehicleId | None = None
-        self.flight_mode = ""  # as pymavlink names the vehicle's HEARTBEAT mode
-        self._armed = False
-        self._battery_v = math.nan
-        self._attitude: Any = None
-        self._last_tel: Telemetry | None = None
+        self.stats = MavlinkLinkStats()
+        self._view = VehicleView(self.stats)
         self._watchdog: asyncio.TimerHandle | None = None
         self._commands: CommandChannel | None = None
         self._stream: SetpointStream | None = None
         self._tasks: set[asyncio.Task[None]] = set()
         self._estops = 0  # generation: a command sequence started before an e-stop aborts
-        self.stats = MavlinkLinkStats()
+
+    @property
+    def vehicle(self) -> wire.VehicleId | None:
+        """The autopilot this link talks to (None until its first HEARTBEAT)."""
+        return self._view.vehicle
+
+    @property
+    def flight_mode(self) -> str:
+        """The vehicle's mode as its last HEARTBEAT says, named by pymavlink (e.g. "GUIDED")."""
+        return self._view.flight_mode
 
     # ----- connect / close -----
     async def connect(self) -> None:
@@ -132,7 +140,11 @@ class MavlinkLink:
             raise LinkError(f"{self.uri}: no vehicle HEARTBEAT within {self._connect_timeout_s} s") from None
         self._commands = CommandChannel(self._conn.mav, vehicle, self.stats)
         self._stream = SetpointStream(self._conn.mav, vehicle, self.stats, self._setpoint_rate_hz, t0_s)
-        self._request_streams()
+        self._commands.request_rates({
+            mav2.MAVLINK_MSG_ID_LOCAL_POSITION_NED: self._telemetry_rate_hz,
+            mav2.MAVLINK_MSG_ID_ATTITUDE: self._telemetry_rate_hz,
+            mav2.MAVLINK_MSG_ID_SYS_STATUS: SYS_STATUS_RATE_HZ,
+        })
         if vehicle.is_px4:
             self._stream.set(sp.follow(self._here))
 
@@ -168,17 +180,6 @@ class MavlinkLink:
             self.stats.heartbeats_sent += 1
             await asyncio.sleep(HEARTBEAT_PERIOD_S)
 
-    def _request_streams(self) -> None:
-        """Ask for LOCAL_POSITION_NED/ATTITUDE at the telemetry rate, fire and forget: a
-        vehicle that refuses keeps its own rates (and its ACK is logged as a refusal)."""
-        assert self._commands is not None
-        for msg_id, rate_hz in (
-            (mav2.MAVLINK_MSG_ID_LOCAL_POSITION_NED, self._telemetry_rate_hz),
-            (mav2.MAVLINK_MSG_ID_ATTITUDE, self._telemetry_rate_hz),
-            (mav2.MAVLINK_MSG_ID_SYS_STATUS, SYS_STATUS_RATE_HZ),
-        ):
-            self._commands.send_long(mav2.MAV_CMD_SET_MESSAGE_INTERVAL, 0, msg_id, 1e6 / rate_hz)
-
     # ----- receive (loop thread) -----
     def _on_readable(self) -> None:
         if self._conn is None:
@@ -189,6 +190,9 @@ class MavlinkLink:
             except OSError as exc:
                 self._fail(LinkLost(f"{self.uri}: receive failed: {exc}"))
                 return
+            except mav2.MAVError:  # robust parsing turns most garbage into BAD_DATA, not all
+                self.stats.bad_data += 1
+                continue
             if msg is None:
                 return
             self._dispatch(msg)
@@ -196,40 +200,18 @@ class MavlinkLink:
         self._loop.call_soon(self._on_readable)  # more may sit in pymavlink's buffer
 
     def _dispatch(self, msg: Any) -> None:
-        kind = msg.get_type()
-        if kind == "BAD_DATA":
-            self.stats.bad_data += 1
-        elif kind == "HEARTBEAT":
-            self._on_heartbeat(msg)
-        elif not self._from_vehicle(msg):
-            self.stats.foreign += 1
-        elif kind == "LOCAL_POSITION_NED":
-            self._on_local_position(msg)
-        elif kind == "ATTITUDE":
-            self._attitude = msg
-        elif kind == "SYS_STATUS":
-            self._battery_v = wire.battery_v_of(msg)
-        elif kind == "COMMAND_ACK" and self._commands is not None:
+        assert self._loop is not None
+        event = self._view.feed(self._now() if self._now is not None else self._loop.time(), msg)
+        if event is Event.HEARTBEAT:
+            if self._found is not None and not self._found.done():
+                assert self._view.vehicle is not None
+                self._found.set_result(self._view.vehicle)
+            if self._lost is None:
+                self._arm_watchdog()
+        elif event is Event.TELEMETRY:
+            self._put(self._view.last)
+        elif event is Event.ACK and self._commands is not None:
             self._commands.on_ack(msg)
-
-    def _from_vehicle(self, msg: Any) -> bool:
-        v = self.vehicle
-        return v is not None and (msg.get_srcSystem(), msg.get_srcComponent()) == (v.system, v.component)
-
-    def _on_heartbeat(self, msg: Any) -> None:
-        found = wire.vehicle_of(msg)
-        if found is None:
-            return
-        if self.vehicle is None and self._found is not None and not self._found.done():
-            self.vehicle = found
-            self._found.set_result(found)
-        if not self._from_vehicle(msg):
-            self.stats.foreign += 1
-            return
-        self._armed = wire.is_armed(msg)
-        self.flight_mode = wire.flight_mode(msg)
-        if self._lost is None:
-            self._arm_watchdog()
 
     def _arm_watchdog(self) -> None:
         assert self._loop is not None
@@ -240,18 +222,6 @@ class MavlinkLink:
     def _on_silence(self) -> None:
         assert self.vehicle is not None
         self._fail(LinkLost(f"{self.uri}: no HEARTBEAT from system {self.vehicle.system} for {self._link_timeout_s} s"))
-
-    def _on_local_position(self, msg: Any) -> None:
-        if self._attitude is None:
-            return
-        assert self._loop is not None
-        tel = wire.telemetry_from(self._loop.time(), msg, self._attitude, self._battery_v, self._armed)
-        if tel is None:
-            self.stats.invalid_telemetry += 1
-            return
-        self._last_tel = tel
-        self.stats.telemetry += 1
-        self._put(tel)
 
     def _put(self, item: object) -> None:
         if self._queue.full():
@@ -305,9 +275,10 @@ class MavlinkLink:
                 self._after_flight()
                 await run(mav2.MAV_CMD_NAV_LAND, "Land", 0, 0, 0, math.nan, math.nan, math.nan, math.nan)
             case HoverAt(position_m=p, yaw_rad=yaw):
-                stream.set(sp.hold(sp.Setpoint(_checked(p, "HoverAt"), yaw)))
+                stream.set(sp.hold(sp.Setpoint(sp.checked_position(p, "HoverAt"), yaw)))
             case GoTo(position_m=p, duration_s=d, yaw_rad=yaw):
-                stream.set(sp.ramp(self._start_m(), _checked(p, "GoTo"), _positive(d, "GoTo"), yaw, "goto"))
+                end_m, duration_s = sp.checked_position(p, "GoTo"), sp.checked_duration(d, "GoTo")
+                stream.set(sp.ramp(self._start_m(), end_m, duration_s, yaw, "goto"))
             case FlyTrajectory():
                 self._fly(cmd)
             case Stop():
@@ -327,16 +298,16 @@ class MavlinkLink:
 
     async def _takeoff(self, cmd: TakeOff) -> None:
         assert self.vehicle is not None and self._commands is not None
-        duration_s = _positive(cmd.duration_s, "TakeOff")
+        duration_s = sp.checked_duration(cmd.duration_s, "TakeOff")
         mode = wire.guided_mode_params(self.vehicle)
         if mode is None:
             raise CommandRejected(f"TakeOff: no GUIDED mode known for MAV_TYPE {self.vehicle.mav_type}")
         if self.vehicle.is_px4:
-            await self._takeoff_px4(_finite(cmd.height_m, "TakeOff"), duration_s, mode)
+            await self._takeoff_px4(sp.checked_finite(cmd.height_m, "TakeOff"), duration_s, mode)
             return
         assert self._stream is not None
         self._stream.stop()  # a position target would override ArduPilot's takeoff
-        climb_m = cmd.height_m - (self._last_tel.position_m[2] if self._last_tel else 0.0)
+        climb_m = cmd.height_m - (self._view.last.position_m[2] if self._view.last else 0.0)
         if not (math.isfinite(climb_m) and climb_m > 0.0):
             raise CommandRejected(f"TakeOff to {cmd.height_m} m: not above the vehicle")
         generation = self._estops
@@ -350,9 +321,9 @@ class MavlinkLink:
     async def _takeoff_px4(self, height_m: float, duration_s: float, mode: tuple[float, ...]) -> None:
         """Hold here (PX4 needs > 1 s of setpoints), OFFBOARD, arm, then ramp up."""
         assert self._loop is not None and self._commands is not None and self._stream is not None
-        if self._last_tel is None:
+        if self._view.last is None:
             raise CommandRejected("TakeOff before any LOCAL_POSITION_NED: the vehicle reports no position")
-        here, yaw = self._last_tel.position_m, _yaw_of(self._last_tel)
+        here, yaw = self._view.last.position_m, sp.yaw_of(self._view.last)
         generation = self._estops
         self._stream.set(sp.hold(sp.Setpoint(here, yaw)))
         assert self._stream.since_s is not None
@@ -378,7 +349,7 @@ class MavlinkLink:
         if not cmd.plan.pieces:
             raise CommandRejected("trajectory has no pieces")
         last = self._stream.last
-        yaw = last.yaw_rad if last is not None else _yaw_of(self._last_tel)
+        yaw = last.yaw_rad if last is not None else sp.yaw_of(self._view.last)
         self._stream.set(sp.along_plan(cmd.plan, cmd.time_scale, yaw))
 
     def _after_flight(self) -> None:
@@ -419,39 +390,17 @@ class MavlinkLink:
 
     # ----- where we are -----
     def _here(self) -> sp.Setpoint | None:
-        tel = self._last_tel
-        return None if tel is None else sp.Setpoint(tel.position_m, _yaw_of(tel))
+        tel = self._view.last
+        return None if tel is None else sp.Setpoint(tel.position_m, sp.yaw_of(tel))
 
     def _start_m(self) -> Vec3:
         """Where a GoTo starts: the last setpoint (no jump), else the reported position."""
         assert self._stream is not None
         if self._stream.last is not None:
             return self._stream.last.position_m
-        if self._last_tel is not None:
-            return self._last_tel.position_m
+        if self._view.last is not None:
+            return self._view.last.position_m
         raise CommandRejected("GoTo before any setpoint or LOCAL_POSITION_NED: no start point")
-
-
-def _yaw_of(tel: Telemetry | None) -> float:
-    return 0.0 if tel is None else euler_xyz_from_quat(tel.orientation)[2]
-
-
-def _checked(p: Vec3, name: str) -> Vec3:
-    if not is_finite(p):
-        raise CommandRejected(f"{name} to a non-finite position {p}")
-    return p
-
-
-def _finite(value: float, name: str) -> float:
-    if not math.isfinite(value):
-        raise CommandRejected(f"{name}: {value!r} is not a finite number")
-    return value
-
-
-def _positive(duration_s: float, name: str) -> float:
-    if not (math.isfinite(duration_s) and duration_s > 0.0):
-        raise CommandRejected(f"{name} duration {duration_s!r} s must be > 0")
-    return duration_s
 
 
 def make_link(config: Any, **overrides: Any) -> MavlinkLink:

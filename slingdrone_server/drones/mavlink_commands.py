@@ -34,6 +34,12 @@ class CommandChannel:
         self._mav.command_long_send(*self._target, command, confirmation, *padded)
         self._stats.commands_sent += 1
 
+    def request_rates(self, rates_hz: dict[int, float]) -> None:
+        """MAV_CMD_SET_MESSAGE_INTERVAL per message id, fire and forget: a vehicle that refuses
+        keeps its own rates (and its refusal is logged as an unsolicited ACK)."""
+        for msg_id, rate_hz in rates_hz.items():
+            self.send_long(mav2.MAV_CMD_SET_MESSAGE_INTERVAL, 0, msg_id, 1e6 / rate_hz)
+
     async def run(self, command: int, name: str, *params: float) -> None:
         """Send until ACKed; no ACK or a refusal → CommandRejected (LinkLost if the link dies)."""
         async with self._lock:

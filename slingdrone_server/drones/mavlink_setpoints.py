@@ -19,8 +19,9 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from ..core.flightplan import evaluate
-from ..core.geometry import Vec3, add, scale, sub
-from ..core.vehicle import FlightPlan
+from ..core.geometry import Vec3, add, euler_xyz_from_quat, is_finite, scale, sub
+from ..core.vehicle import FlightPlan, Telemetry
+from ..errors import CommandRejected
 from .mavlink_frames import ned_from_world, ned_yaw_from_world
 
 IGNORE_VELOCITY = 8 | 16 | 32
@@ -102,6 +103,29 @@ def along_plan(plan: FlightPlan, time_scale: float, yaw_rad: float) -> Motion:
         return Setpoint(pos, yaw_rad, scale(vel, 1.0 / time_scale), scale(acc, time_scale**-2))
 
     return Motion(sample, plan.duration_s * time_scale, "trajectory")
+
+
+def yaw_of(tel: Telemetry | None) -> float:
+    """The world yaw a reported attitude points at (0 when nothing was reported)."""
+    return 0.0 if tel is None else euler_xyz_from_quat(tel.orientation)[2]
+
+
+def checked_position(p: Vec3, name: str) -> Vec3:
+    if not is_finite(p):
+        raise CommandRejected(f"{name} to a non-finite position {p}")
+    return p
+
+
+def checked_finite(value: float, name: str) -> float:
+    if not math.isfinite(value):
+        raise CommandRejected(f"{name}: {value!r} is not a finite number")
+    return value
+
+
+def checked_duration(duration_s: float, name: str) -> float:
+    if not (math.isfinite(duration_s) and duration_s > 0.0):
+        raise CommandRejected(f"{name} duration {duration_s!r} s must be > 0")
+    return duration_s
 
 
 def is_finite_setpoint(sp: Setpoint) -> bool:

@@ -36,12 +36,13 @@ class SetpointStream:
         if first is not None and not is_finite_setpoint(first):
             raise CommandRejected(f"{motion.name}: non-finite setpoint {first}")
         loop = asyncio.get_running_loop()
+        now_s = loop.time()
         if self._task is not None:
             self._task.cancel()
         else:
-            self.since_s = loop.time()
-        self._send(first)
-        self._task = loop.create_task(self._run(motion, loop.time()))
+            self.since_s = now_s
+        self._send(first, now_s)
+        self._task = loop.create_task(self._run(motion, now_s))
 
     def stop(self) -> None:
         if self._task is not None:
@@ -54,19 +55,21 @@ class SetpointStream:
         while True:
             moving = loop.time() - start_s < motion.duration_s
             await asyncio.sleep(self._move_period_s if moving else 1.0 / HOLD_RATE_HZ)
-            elapsed_s = loop.time() - start_s
+            now_s = loop.time()
+            elapsed_s = now_s - start_s
             target = motion.sample(min(elapsed_s, motion.duration_s))
             if target is not None and elapsed_s >= motion.duration_s:
                 target = target.held()  # the motion is over: position and yaw only
-            self._send(target)
+            self._send(target, now_s)
 
-    def _send(self, target: Setpoint | None) -> None:
+    def _send(self, target: Setpoint | None, sampled_s: float) -> None:
+        """``time_boot_ms`` is the time the target was sampled for, not when it left."""
         if target is None:
             return
         if not is_finite_setpoint(target):
             self._stats.invalid_setpoints += 1
             return
-        boot_ms = int((asyncio.get_running_loop().time() - self._t0_s) * 1000) & 0xFFFFFFFF
+        boot_ms = round((sampled_s - self._t0_s) * 1000) & 0xFFFFFFFF
         mask, *fields = ned_fields(target)
         self._mav.set_position_target_local_ned_send(
             boot_ms, *self._target, mav2.MAV_FRAME_LOCAL_NED, mask, *fields, 0.0

@@ -120,6 +120,13 @@ class UdpMocapReceiver:
     def stats(self) -> ReceiverStats:
         return self.decoder.stats
 
+    def sendto(self, data: bytes, addr: tuple[str, int]) -> None:
+        """Send from this socket: NatNet unicast streams frames to the socket a client's
+        requests came from, so the command channel must share the data socket."""
+        if self._transport is None:
+            raise RuntimeError("the receiver is not started (or already closed)")
+        self._transport.sendto(data, addr)
+
     def _received(self, data: bytes, addr: tuple) -> None:
         assert self._now is not None
         t_s = self._now()

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import asyncio
 import logging
+import socket
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
@@ -27,6 +28,10 @@ LOG = logging.getLogger(__name__)
 # Close codes websockets sends when the peer broke the WebSocket protocol itself
 # (1002 protocol error, 1007 invalid UTF-8, 1009 frame larger than max_frame_bytes).
 _PROTOCOL_ERROR_CODES = frozenset({1002, 1007, 1009})
+# Kernel send buffer per client. Linux autotunes it up to megabytes, which for a stalled
+# headset is seconds of stale frames queued below our newest-only outbox; 128 KiB is about
+# a Wi-Fi link's bandwidth-delay product and ~1 s of every topic at 30 Hz.
+_SEND_BUFFER_BYTES = 128 * 1024
 
 
 @dataclass(eq=False, slots=True)  # identity-hashed: kept in a set
@@ -54,6 +59,10 @@ class FeedOutput:
         if self._server is None:
             raise RuntimeError("FeedOutput.port is known only after start()")
         return int(self._server.sockets[0].getsockname()[1])
+
+    @property
+    def host(self) -> str:
+        return self._cfg.host
 
     async def start(self) -> None:
         # compression=None: each frame is encoded once for every client; per-client deflate
@@ -91,6 +100,9 @@ class FeedOutput:
 
     async def _handle(self, ws: ServerConnection) -> None:
         loop = asyncio.get_running_loop()
+        sock = ws.transport.get_extra_info("socket")
+        if sock is not None:
+            sock.setsockopt(socket.SOL_SOCKET, socket.SO_SNDBUF, _SEND_BUFFER_BYTES)
         session = FeedSession(token=self._token, max_messages_per_s=self._cfg.max_messages_per_s,
                               stats=self.stats, now_s=loop.time())
         client = _Client(ws, session)

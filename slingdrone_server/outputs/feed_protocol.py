@@ -107,7 +107,6 @@ class FeedSession:
         self._stats = stats
         self._level = _LEVELS.index("error")
         self._subs: dict[str, _Subscription] = {}
-        self._advertised: set[str] = set()
         self._replies: deque[str] = deque()
         self._outbox: dict[str, deque[str]] = {}
         self._ready: deque[str] = deque()
@@ -222,12 +221,12 @@ class FeedSession:
             self._outbox.pop(topic, None)
 
     def _advertise(self, msg: dict[str, Any]) -> None:
+        """Only checked: like rosbridge, a publish does not need a prior advertise."""
         topic = _topic(msg, CLIENT_TOPICS)
         _check_type(msg, CLIENT_TOPICS[topic], required=True)
-        self._advertised.add(topic)
 
     def _unadvertise(self, msg: dict[str, Any]) -> None:
-        self._advertised.discard(_topic(msg, CLIENT_TOPICS))
+        _topic(msg, CLIENT_TOPICS)
 
     def _publish(self, msg: dict[str, Any]) -> None:
         _topic(msg, CLIENT_TOPICS)

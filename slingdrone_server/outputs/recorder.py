@@ -165,8 +165,8 @@ class Recorder:
         assert writer is not None
         for topic, t_s, value in batch:
             try:
-                data = rs.encode_datagram(t_s, *value) if topic == rs.TOPIC_DATAGRAM else rs.encode_json(value)
-            except (rs.MalformedRecord, ValueError, TypeError) as exc:
+                data = self._encode(topic, t_s, value)
+            except rs.MalformedRecord as exc:
                 self.stats.bad_records += 1
                 log.warning("recorder: skipped a %s record: %s", topic, exc)
                 continue
@@ -176,3 +176,10 @@ class Recorder:
             self.stats.written += 1
         writer.flush()
         self.stats.flushes += 1
+
+    @staticmethod
+    def _encode(topic: str, t_s: float, value: Any) -> bytes:
+        if topic == rs.TOPIC_DATAGRAM:
+            sender, port, data = value
+            return rs.encode_datagram(t_s, sender, port, data)
+        return rs.encode_json(value)

@@ -26,6 +26,7 @@ import math
 import struct
 import types
 import typing
+from collections.abc import Callable
 from dataclasses import dataclass
 from enum import Enum
 from typing import Any
@@ -92,7 +93,9 @@ JSON_TOPICS: dict[str, type] = {
 }
 
 
-# ----- the codec -----
+# ----- the codec: one encoder and one decoder per type hint, built once -----
+
+Codec = Callable[[Any], Any]
 
 
 @functools.cache
@@ -107,93 +110,162 @@ def _union_args(hint: Any) -> tuple[Any, ...] | None:
     return None
 
 
-def to_json(hint: Any, value: Any) -> Any:
-    """``value`` (of type ``hint``) as JSON-ready Python data."""
-    if isinstance(value, float):
-        if math.isfinite(value):
-            return value
-        return "nan" if math.isnan(value) else ("inf" if value > 0 else "-inf")
-    if isinstance(value, Enum):
-        return value.value
-    if value is None or isinstance(value, (bool, int, str)):
-        return value
+def _fixed_items(hint: Any) -> tuple[Any, ...] | None:
+    """Element hints of a fixed-length tuple; None for ``tuple[X, ...]``."""
+    items = typing.get_args(hint)
+    return None if len(items) == 2 and items[1] is Ellipsis else items
+
+
+def _encode_float(x: float) -> float | str:
+    if math.isfinite(x):
+        return x
+    return "nan" if math.isnan(x) else ("inf" if x > 0 else "-inf")
+
+
+def _decode_float(v: Any) -> float:
+    kind = type(v)
+    if kind is float:
+        return v
+    if kind is int:
+        return float(v)
+    if kind is str and v in _NON_FINITE:
+        return _NON_FINITE[v]
+    raise MalformedRecord(f"expected a number, got {v!r}")
+
+
+def _identity(v: Any) -> Any:
+    return v
+
+
+@functools.cache
+def encoder(hint: Any) -> Codec:
+    """A function turning a value of type ``hint`` into JSON-ready Python data."""
     args = _union_args(hint)
     if args is not None:
         choices = [a for a in args if a is not type(None)]
         if len(choices) == 1:
-            return to_json(choices[0], value)
-        return {"type": type(value).__name__, **to_json(type(value), value)}
-    if isinstance(value, tuple):
-        items = typing.get_args(hint)
-        if len(items) == 2 and items[1] is Ellipsis:
-            return [to_json(items[0], v) for v in value]
-        return [to_json(h, v) for h, v in zip(items, value)]
-    if dataclasses.is_dataclass(value):
-        return {name: to_json(h, getattr(value, name)) for name, h in _hints(type(value))}
-    raise MalformedRecord(f"cannot encode {type(value).__name__}")
+            inner = encoder(choices[0])
+            return lambda v: None if v is None else inner(v)
+        tags = {c: (c.__name__, encoder(c)) for c in choices}
+
+        def encode_tagged(v: Any) -> Any:
+            if v is None:
+                return None
+            name, encode = tags[type(v)]
+            return {"type": name, **encode(v)}
+
+        return encode_tagged
+    if dataclasses.is_dataclass(hint):
+        fields = [(name, encoder(h)) for name, h in _hints(hint)]
+        return lambda v: {name: encode(getattr(v, name)) for name, encode in fields}
+    if typing.get_origin(hint) is tuple:
+        items = _fixed_items(hint)
+        if items is None:
+            item = encoder(typing.get_args(hint)[0])
+            return lambda v: [item(x) for x in v]
+        encoders = [encoder(h) for h in items]
+        return lambda v: [encode(x) for encode, x in zip(encoders, v, strict=True)]
+    if hint is float:
+        return _encode_float
+    if isinstance(hint, type) and issubclass(hint, Enum):
+        return lambda v: v.value
+    if hint in (int, bool, str):
+        return _identity
+    raise MalformedRecord(f"cannot encode type {hint}")
+
+
+@functools.cache
+def decoder(hint: Any) -> Codec:
+    """Inverse of :func:`encoder`; the function raises MalformedRecord on data that does not fit."""
+    args = _union_args(hint)
+    if args is not None:
+        return _union_decoder(args)
+    if dataclasses.is_dataclass(hint):
+        return _dataclass_decoder(hint)
+    if typing.get_origin(hint) is tuple:
+        return _tuple_decoder(hint)
+    if hint is float:
+        return _decode_float
+    if isinstance(hint, type) and issubclass(hint, Enum):
+        values = {m.value: m for m in hint}
+        return lambda v: _lookup(values, v, hint.__name__)
+    if hint in (int, bool, str):
+        return lambda v: v if type(v) is hint else _wrong(hint.__name__, v)
+    raise MalformedRecord(f"cannot decode type {hint}")
+
+
+def _lookup(table: dict[Any, Any], key: Any, what: str) -> Any:
+    try:
+        return table[key]
+    except (KeyError, TypeError):
+        raise MalformedRecord(f"{key!r} is not a {what}") from None
+
+
+def _wrong(what: str, v: Any) -> Any:
+    raise MalformedRecord(f"expected {what}, got {v!r}")
+
+
+def _union_decoder(args: tuple[Any, ...]) -> Codec:
+    nullable = type(None) in args
+    choices = [a for a in args if a is not type(None)]
+    if len(choices) == 1:
+        inner = decoder(choices[0])
+        return (lambda v: None if v is None else inner(v)) if nullable else inner
+    tags = {c.__name__: decoder(c) for c in choices}
+
+    def decode_tagged(v: Any) -> Any:
+        if v is None and nullable:
+            return None
+        tag = v.get("type") if type(v) is dict else None
+        return _lookup(tags, tag, f"type tag (one of {', '.join(tags)})")(v)
+
+    return decode_tagged
+
+
+def _dataclass_decoder(cls: type) -> Codec:
+    fields = [(name, decoder(h)) for name, h in _hints(cls)]
+
+    def decode_dataclass(v: Any) -> Any:
+        if type(v) is not dict:
+            raise MalformedRecord(f"{cls.__name__}: expected an object, got {type(v).__name__}")
+        try:
+            return cls(**{name: decode(v[name]) for name, decode in fields if name in v})
+        except (TypeError, ValueError) as exc:  # a missing field, a failed __post_init__ check
+            raise MalformedRecord(f"{cls.__name__}: {exc}") from None
+
+    return decode_dataclass
+
+
+def _tuple_decoder(hint: Any) -> Codec:
+    items = _fixed_items(hint)
+    if items is None:
+        item = decoder(typing.get_args(hint)[0])
+        return lambda v: tuple(map(item, v)) if type(v) is list else _wrong("an array", v)
+    decoders = [decoder(h) for h in items]
+    n = len(items)
+    if all(h is float for h in items):  # Vec3, Quat: the common case, kept tight
+        return lambda v: tuple(map(_decode_float, v)) if type(v) is list and len(v) == n \
+            else _wrong(f"an array of {n} numbers", v)
+
+    def decode_fixed(v: Any) -> tuple[Any, ...]:
+        if type(v) is not list or len(v) != n:
+            raise MalformedRecord(f"expected an array of {n}, got {v!r}")
+        return tuple(decode(x) for decode, x in zip(decoders, v))
+
+    return decode_fixed
+
+
+def to_json(hint: Any, value: Any) -> Any:
+    """``value`` (of type ``hint``) as JSON-ready Python data."""
+    try:
+        return encoder(hint)(value)
+    except (TypeError, AttributeError, KeyError, ValueError) as exc:
+        raise MalformedRecord(f"cannot encode {type(value).__name__} as {hint}: {exc}") from None
 
 
 def from_json(hint: Any, value: Any) -> Any:
     """Inverse of :func:`to_json`; MalformedRecord when ``value`` does not fit ``hint``."""
-    args = _union_args(hint)
-    if args is not None:
-        return _from_union(args, value)
-    if dataclasses.is_dataclass(hint):
-        if not isinstance(value, dict):
-            raise MalformedRecord(f"{hint.__name__}: expected an object, got {type(value).__name__}")
-        kwargs = {name: from_json(h, value[name]) for name, h in _hints(hint) if name in value}
-        try:
-            return hint(**kwargs)
-        except (TypeError, ValueError) as exc:
-            raise MalformedRecord(f"{hint.__name__}: {exc}") from None
-    if typing.get_origin(hint) is tuple:
-        return _from_tuple(typing.get_args(hint), value)
-    return _from_scalar(hint, value)
-
-
-def _from_union(args: tuple[Any, ...], value: Any) -> Any:
-    if value is None and type(None) in args:
-        return None
-    choices = [a for a in args if a is not type(None)]
-    if len(choices) == 1:
-        return from_json(choices[0], value)
-    tag = value.get("type") if isinstance(value, dict) else None
-    for cls in choices:
-        if cls.__name__ == tag:
-            return from_json(cls, value)
-    raise MalformedRecord(f"unknown type tag {tag!r}; expected one of {[c.__name__ for c in choices]}")
-
-
-def _from_tuple(items: tuple[Any, ...], value: Any) -> tuple[Any, ...]:
-    if not isinstance(value, list):
-        raise MalformedRecord(f"expected an array, got {type(value).__name__}")
-    if len(items) == 2 and items[1] is Ellipsis:
-        return tuple(from_json(items[0], v) for v in value)
-    if len(value) != len(items):
-        raise MalformedRecord(f"expected {len(items)} elements, got {len(value)}")
-    return tuple(from_json(h, v) for h, v in zip(items, value))
-
-
-def _from_scalar(hint: Any, value: Any) -> Any:
-    if hint is float:
-        if isinstance(value, str) and value in _NON_FINITE:
-            return _NON_FINITE[value]
-        if isinstance(value, (int, float)) and not isinstance(value, bool):
-            return float(value)
-    elif hint is int:
-        if isinstance(value, int) and not isinstance(value, bool):
-            return value
-    elif hint in (bool, str):
-        if isinstance(value, hint):
-            return value
-    elif isinstance(hint, type) and issubclass(hint, Enum):
-        try:
-            return hint(value)
-        except ValueError:
-            pass
-    else:
-        raise MalformedRecord(f"unsupported type {hint}")
-    raise MalformedRecord(f"expected {getattr(hint, '__name__', hint)}, got {value!r}")
+    return decoder(hint)(value)
 
 
 def encode_json(value: Any) -> bytes:
@@ -206,6 +278,7 @@ def decode_json(topic: str, data: bytes) -> Any:
     except (UnicodeDecodeError, json.JSONDecodeError) as exc:
         raise MalformedRecord(f"{topic}: not JSON: {exc}") from None
     return from_json(JSON_TOPICS[topic], raw)
+
 
 
 # ----- JSON Schema, generated from the same hints -----
@@ -268,8 +341,11 @@ def topic_schema(topic: str) -> bytes:
 
 
 def encode_datagram(t_s: float, sender: str, port: int, data: bytes) -> bytes:
-    host = sender.encode()[:255]
-    return _DATAGRAM_HEAD.pack(t_s, port & 0xFFFF, len(host)) + host + bytes(data)
+    try:
+        host = sender.encode()[:255]
+        return _DATAGRAM_HEAD.pack(t_s, port & 0xFFFF, len(host)) + host + bytes(data)
+    except (struct.error, TypeError, UnicodeEncodeError) as exc:
+        raise MalformedRecord(f"{TOPIC_DATAGRAM}: cannot encode ({exc})") from None
 
 
 def decode_datagram(buf: bytes) -> RawDatagram:

@@ -27,7 +27,7 @@ log = logging.getLogger(__name__)
 
 HandControl = Callable[[Vec3 | None], None]
 
-_GIZMO_SCALE = 0.3
+_GIZMO_SIZE_PX = 90  # screen-sized, so it stays grabbable from across the arena
 # Where the gizmo waits (below p_des, at leash length) before mocap has seen a hand or holder.
 _GIZMO_DROP_M = 0.15
 
@@ -93,7 +93,7 @@ class ViewerOutput:
 
     def _add_gizmo(self, server: viser.ViserServer) -> Node:
         handle = server.scene.add_transform_controls(
-            "/hand_gizmo", scale=_GIZMO_SCALE, disable_rotations=True, depth_test=False
+            "/hand_gizmo", scale=_GIZMO_SIZE_PX, fixed=True, disable_rotations=True, depth_test=False
         )
 
         async def on_update(event: viser.TransformControlsEvent) -> None:

@@ -79,6 +79,8 @@ class GuiPanel:
 
     def __init__(self, gui: viser.GuiApi, submit: Submit, let_go: Callable[[], None] | None) -> None:
         self._submit = submit
+        # No share button: it would publish this control panel through viser's internet tunnel.
+        gui.configure_theme(show_share_button=False)
         self._status = _Markdown(gui, "**Mode: —**")
         self._readouts = _Markdown(gui, "")
         self._result = _Markdown(gui, "")

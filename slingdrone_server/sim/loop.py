@@ -87,8 +87,12 @@ class SimWorld:
             self._datagrams.extend(self._emitter.datagrams(frame_number, self.bodies()))
         while (self._telemetry_samples + 1) * self._telemetry_period_s <= now_s + _EPS_S:
             self._telemetry_samples += 1
-            w = self.world
-            self._telemetry.append(Telemetry(
-                now_s, w.drone_position_m, w.drone_velocity_mps, w.drone_orientation,
-                w.battery.voltage_v, armed=w.motors_on,
-            ))
+            self._telemetry.append(self.telemetry_now())
+
+    def telemetry_now(self) -> Telemetry:
+        """The drone's onboard state estimate at the current sim time (a protocol peer's log data)."""
+        w = self.world
+        return Telemetry(
+            self.t_s, w.drone_position_m, w.drone_velocity_mps, w.drone_orientation,
+            w.battery.voltage_v, armed=w.motors_on,
+        )

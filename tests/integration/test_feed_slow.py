@@ -44,8 +44,9 @@ async def collect_states(ws: ClientConnection, into: list[tuple[int, int]]) -> N
 async def test_a_stalled_client_drops_stale_frames_and_catches_up(feed_endpoint: LiveFeed) -> None:
     url = f"ws://{feed_endpoint.host}:{feed_endpoint.port}/"
     stats = feed_endpoint.output.stats
-    small = socket.create_connection((feed_endpoint.host, feed_endpoint.port))
-    small.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 4096)  # fills after a few frames
+    small = socket.socket()
+    small.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 4096)  # before connect: sets the window
+    small.connect((feed_endpoint.host, feed_endpoint.port))
     async with connect(url, compression=None) as good, \
             connect(url, sock=small, compression=None, max_queue=1) as stalled:
         await subscribe_all(good)

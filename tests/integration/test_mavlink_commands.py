@@ -58,6 +58,10 @@ def flight_commands(peer: MavlinkPeer) -> list[Received]:
     return [m for m in peer.messages("COMMAND_LONG") if m.fields["command"] != mav2.MAV_CMD_SET_MESSAGE_INTERVAL]
 
 
+def at_least(items: list[Received], n: int) -> list[Received] | None:
+    return items if len(items) >= n else None
+
+
 def holds_at(peer: MavlinkPeer, target: Vec3, after_s: float = -math.inf) -> list[Received]:
     return [
         m
@@ -76,7 +80,7 @@ async def test_external_pose_becomes_one_ned_packet_per_pose(message: str) -> No
     async with peer_and_link(pose_message=message) as (peer, link):
         for t_s, pose in poses:
             await link.send(ExternalPose(t_s, pose))
-        got = await asyncio.wait_for(peer.wait_until(lambda: len(peer.messages(kind)) >= 20 and peer.messages(kind)), WAIT_S)
+        got = await asyncio.wait_for(peer.wait_until(lambda: at_least(peer.messages(kind), 20)), WAIT_S)
     assert len(got) == 20
     for m, (t_s, pose) in zip(got, poses):
         f, (x, y, z) = m.fields, pose.position_m
@@ -128,7 +132,7 @@ async def test_px4_takeoff_streams_first_then_offboard_arm_and_a_ramp_to_height(
 async def test_hover_at_streams_a_position_and_yaw_target_in_ned() -> None:
     async with peer_and_link() as (peer, link):
         await link.send(HoverAt((0.3, -0.4, 1.2), yaw_rad=0.5))
-        got = await asyncio.wait_for(peer.wait_until(lambda: len(peer.messages(SETPOINT)) >= 3 and peer.messages(SETPOINT)), WAIT_S)
+        got = await asyncio.wait_for(peer.wait_until(lambda: at_least(peer.messages(SETPOINT), 3)), WAIT_S)
     for m in got:
         f = m.fields
         assert f["type_mask"] == POSITION_YAW_MASK and f["type_mask"] | 1024 == POSITION_ONLY_MASK
@@ -176,11 +180,12 @@ async def test_emergency_stop_force_disarms_three_times() -> None:
         await asyncio.wait_for(first_telemetry(link, lambda t: t.armed), WAIT_S)
         await link.send(EmergencyStop("test"))
         disarms = await asyncio.wait_for(
-            peer.wait_until(lambda: len(peer.commands(ARM_DISARM)) >= 4 and peer.commands(ARM_DISARM)[1:]), WAIT_S
+            peer.wait_until(lambda: at_least(peer.commands(ARM_DISARM), 4)), WAIT_S
         )
         await asyncio.wait_for(first_telemetry(link, lambda t: not t.armed), WAIT_S)
-    assert [m.fields["confirmation"] for m in disarms] == [0, 1, 2]
-    assert all((m.fields["param1"], m.fields["param2"]) == (0, 21196) for m in disarms)
+    assert disarms[0].fields["param1"] == 1  # the takeoff's arm
+    assert [m.fields["confirmation"] for m in disarms[1:]] == [0, 1, 2]
+    assert all((m.fields["param1"], m.fields["param2"]) == (0, 21196) for m in disarms[1:])
 
 
 async def test_emergency_stop_never_raises_without_a_connection() -> None:
@@ -246,5 +251,5 @@ async def test_bad_commands_are_refused_and_the_last_good_target_kept() -> None:
                 await link.send(bad)
         mark = asyncio.get_running_loop().time()
         await asyncio.wait_for(peer.wait_until(lambda: len(holds_at(peer, good, after_s=mark)) >= 2), WAIT_S)
-    values = [v for m in peer.messages(SETPOINT) for v in (m.fields["x"], m.fields["y"], m.fields["z"], m.fields["yaw"])]
+    values = [m.fields[k] for m in peer.messages(SETPOINT) for k in ("x", "y", "z", "yaw")]
     assert all(math.isfinite(v) for v in values)

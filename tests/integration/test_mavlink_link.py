@@ -103,16 +103,17 @@ async def test_silent_vehicle_raises_link_lost_stops_setpoints_and_still_takes_a
         peer.silent = True
         with pytest.raises(LinkLost, match="HEARTBEAT"):
             await asyncio.wait_for(first_telemetry(link, lambda t: False), WAIT_S)
-        lost_at = asyncio.get_running_loop().time()
+        sent_before_loss = link.stats.setpoints_sent
         with pytest.raises(LinkLost):
             await link.send(HoverAt((0.0, 0.0, 1.0)))
         await link.send(EmergencyStop("link lost"))  # never raises, still goes out
         disarms = await asyncio.wait_for(
             peer.wait_until(lambda: [m for m in peer.commands(400) if m.fields["confirmation"] == 2]), WAIT_S
         )
-    after_loss = [m for m in peer.messages("SET_POSITION_TARGET_LOCAL_NED") if m.t_s > lost_at]
     assert disarms[0].fields["param2"] == 21196
-    assert after_loss == []  # the stream stopped: PX4's own offboard-loss failsafe takes over
+    # The stream stopped at the loss (PX4's own offboard-loss failsafe takes over): every
+    # setpoint the peer got by the last e-stop repeat was sent before it.
+    assert len(peer.messages("SET_POSITION_TARGET_LOCAL_NED")) == sent_before_loss > 0
 
 
 async def test_no_vehicle_heartbeat_fails_connect() -> None:

@@ -19,6 +19,7 @@ from slingdrone_server.core.geometry import Pose, Vec3
 from slingdrone_server.core.snapshot import Mode
 from slingdrone_server.outputs.viewer_scene import HELD_OBJECT_RGB, MAX_OBJECTS, OBJECT_RGB, TARGET_OBJECT_RGB
 from tests.integration.viewer_support import (
+    Publisher,
     ViserWireClient,
     is_type,
     make_snapshot,
@@ -98,16 +99,18 @@ async def test_a_tick_that_changed_nothing_sends_nothing() -> None:
     config = viewer_config()
     traj = trajectory_for_pull(config, (-0.03, 0.01, -0.02))
     steady = make_snapshot(config, 0.0, mode=Mode.SLINGSHOT, trajectory=traj, target_m=traj.end_m)
-    first_hover, second_hover = (0.0, 0.0, 1.1), (0.0, 0.0, 1.2)
+    first_hover, second_hover, third_hover = (0.0, 0.0, 1.1), (0.0, 0.0, 1.2), (0.0, 0.0, 1.3)
     async with running_viewer(config) as viewer, ViserWireClient(viewer.url) as client:
         await client.wait_for(REPLAY_DONE)
-        viewer.publish(dataclasses.replace(steady, hover_m=first_hover), ())
-        await client.wait_for(position_of("/p_des", first_hover))
+        viewer.publish(dataclasses.replace(steady, hover_m=first_hover), ())  # creates objects etc.
+        # FIFO wire: once this second tick's one change arrived, all of the first tick has too.
+        viewer.publish(dataclasses.replace(steady, hover_m=second_hover), ())
+        await client.wait_for(position_of("/p_des", second_hover))
         mark = len(client.messages)
         for tick in range(30):  # equal snapshots (new objects each time, same values)
-            viewer.publish(dataclasses.replace(steady, hover_m=first_hover, t_s=tick / 30), ())
-        viewer.publish(dataclasses.replace(steady, hover_m=second_hover), ())
-        moved = await client.wait_for(position_of("/p_des", second_hover))
+            viewer.publish(dataclasses.replace(steady, hover_m=second_hover, t_s=tick / 30), ())
+        viewer.publish(dataclasses.replace(steady, hover_m=third_hover), ())
+        moved = await client.wait_for(position_of("/p_des", third_hover), since=mark)
         assert client.messages[mark:] == [moved]
 
 
@@ -152,10 +155,10 @@ async def test_dragging_the_gizmo_moves_the_hand_on_the_daemon_loop() -> None:
             arrived.clear()
             await asyncio.wait_for(arrived.wait(), 30)
         assert {thread for _, thread in moves} == {threading.get_ident()}
-        # After the drag the gizmo follows the hand again (here: the snapshot's hand).
+        # Once the drag has ended, the ticks move the gizmo to the hand again.
         hand_m = (0.3, 0.3, 0.8)
-        viewer.publish(make_snapshot(config, 0.0, hand=Pose(hand_m)), ())
-        await client.wait_for(position_of(name, hand_m))
+        async with Publisher(viewer, make_snapshot(config, 0.0, hand=Pose(hand_m))):
+            await client.wait_for(position_of(name, hand_m))
 
 
 async def test_the_object_the_trajectory_hits_is_highlighted_and_the_held_one_marked() -> None:

@@ -1,0 +1,365 @@
+"""The demo scenario behind the real Crazyflie protocol: sim ↔ CRTP peer ↔ cflib ↔ daemon.
+
+The simulator is the vehicle inside the CRTP peer (tests/peers/sim_vehicle.py); the daemon
+talks to it only through CrazyflieLink → cflib's udp:// driver → 127.0.0.1, and sees it only
+through real Vicon datagrams and cflib log blocks. cflib runs in real time, so the master is
+paced at speed 1.0 on the wall clock. Assertions are on the packets the peer received and on
+what the core did; times are compared with the daemon's own clock, never with a deadline.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import contextlib
+from collections.abc import AsyncIterator, Callable, Sequence
+from dataclasses import dataclass, field
+from typing import TypeVar
+
+import pytest
+
+from slingdrone_server.config import SlingDroneConfig, replace
+from slingdrone_server.core.geometry import Vec3, norm, sub
+from slingdrone_server.core.slingshot_flight import NEAR_M  # the core's "at p_des"
+from slingdrone_server.core.slingshot_modes import STALE_LAND_FACTOR
+from slingdrone_server.core.snapshot import Mode, Snapshot, Transition
+from slingdrone_server.core.vehicle import (
+    DroneCommand,
+    EmergencyStop,
+    ExternalPose,
+    FlightPlan,
+    FlyTrajectory,
+    GoTo,
+    Land,
+    TakeOff,
+)
+from slingdrone_server.daemon import Daemon
+from slingdrone_server.daemon_sim import SimMaster
+from slingdrone_server.drones.crazyflie import CrazyflieLink, make_link
+from slingdrone_server.mocap.receiver import UdpMocapReceiver, open_receiver
+from slingdrone_server.sim.loop import SimWorld
+from tests.peers import crtp_codec as c
+from tests.peers.crtp_peer import CrtpPeer, ReceivedPacket, start_peer
+from tests.peers.crtp_testing import is_hl
+from tests.peers.crtp_vehicle import plan_end_m
+from tests.peers.sim_vehicle import SimVehicle
+
+SEED = 4  # grab scenario: the first throw is released at 8.1 s and delivered by 15.2 s
+WAIT_S = 60.0
+T = TypeVar("T")
+FLIGHT_MODES = ("TAKEOFF", "HOVER", "SLINGSHOT", "RELEASED", "PROJECTILE", "SEARCH", "RETURN", "DELIVER")
+
+
+@dataclass(frozen=True, slots=True)
+class Mark:
+    """A transition with what held at its tick: the snapshot, the sim's truth, the packet count."""
+
+    transition: Transition
+    snapshot: Snapshot
+    previous: Snapshot | None  # the tick before
+    holding: str | None
+    drone_m: Vec3
+    n_packets: int
+
+
+class ModeWatch:
+    """An Output recording each transition (with the sim's truth) and waking whoever waits."""
+
+    def __init__(self, sim: SimWorld, peer: CrtpPeer) -> None:
+        self._sim, self._peer = sim, peer
+        self.marks: list[Mark] = []
+        self._last: Snapshot | None = None
+        self._ticked = asyncio.Event()
+
+    async def start(self) -> None: ...
+
+    async def stop(self) -> None: ...
+
+    def publish(self, snapshot: Snapshot, transitions: Sequence[Transition]) -> None:
+        world = self._sim.world
+        for tr in transitions:
+            self.marks.append(Mark(tr, snapshot, self._last, world.holding, world.drone_position_m,
+                                   len(self._peer.packets)))
+        self._last = snapshot
+        self._ticked.set()
+
+    async def _until(self, found: Callable[[], T | None]) -> T:
+        async with asyncio.timeout(WAIT_S):
+            while (hit := found()) is None:
+                self._ticked.clear()
+                await self._ticked.wait()
+            return hit
+
+    async def reach(self, mode: Mode, since: int = 0) -> Mark:
+        """The first transition into ``mode`` from mark index ``since`` on (waits for it)."""
+        return await self._until(
+            lambda: next((m for m in self.marks[since:] if m.transition.to_mode is mode), None))
+
+    async def tick_at(self, t_s: float) -> Snapshot:
+        """The first snapshot the daemon ticked at ``t_s`` (its clock) or later (waits for it)."""
+        return await self._until(lambda: self._last if self._last and self._last.t_s >= t_s else None)
+
+    def modes(self, since: int = 0) -> list[str]:
+        return [m.transition.to_mode.value for m in self.marks[since:]]
+
+
+@dataclass(slots=True)
+class HwStack:
+    sim: SimWorld
+    vehicle: SimVehicle
+    peer: CrtpPeer
+    link: CrazyflieLink
+    daemon: Daemon
+    master: SimMaster
+    watch: ModeWatch
+    sent: list[tuple[float, DroneCommand]]
+    stop: asyncio.Event = field(default_factory=asyncio.Event)
+    run: asyncio.Task[None] | None = None
+
+    async def halt(self) -> None:
+        """Stop the master and let the daemon hand the link what it still had."""
+        self.stop.set()
+        if self.run is not None:
+            await self.run
+        await self.daemon.sender.flush()
+
+
+def grab_config() -> SlingDroneConfig:
+    cfg = SlingDroneConfig()
+    for key, value in {"sim.scenario": "grab", "sim.seed": SEED, "mocap.port": 0,
+                       "drone.link": "crazyflie"}.items():
+        cfg = replace(cfg, key, value)
+    return cfg
+
+
+@contextlib.asynccontextmanager
+async def hw_stack() -> AsyncIterator[HwStack]:
+    """Sim inside the CRTP peer, CrazyflieLink to it, daemon, Vicon receiver, paced master running."""
+    cfg = grab_config()
+    sim = SimWorld(cfg)
+    vehicle = SimVehicle(sim)
+    peer = await start_peer(provider=vehicle, sink=vehicle)
+    master: SimMaster | None = None
+
+    def now() -> float:
+        return master.now() if master is not None else 0.0
+
+    link = make_link(cfg, uri=peer.uri, now=now)
+    receiver: UdpMocapReceiver | None = None
+    stack: HwStack | None = None
+    try:
+        await link.connect()
+        watch = ModeWatch(sim, peer)
+        stack_sent: list[tuple[float, DroneCommand]] = []
+        daemon = Daemon(cfg, link, [watch], now=now, on_command=lambda t, cmd: stack_sent.append((t, cmd)))
+        receiver = await open_receiver(cfg.mocap, now=now, queue_size=0, on_frame=daemon.on_mocap_frame,
+                                       on_datagram=lambda t, s, d: _forward(master, t, s, d))
+        master = SimMaster(sim, daemon, link, receiver.port, 1.0, push_telemetry=False, wall_clock=True)
+        await daemon.start()
+        daemon.spawn(daemon.consume_telemetry(), "telemetry")
+        stack = HwStack(sim, vehicle, peer, link, daemon, master, watch, stack_sent)
+        stack.run = asyncio.get_running_loop().create_task(master.run(None, stack.stop))
+        yield stack
+    finally:
+        if stack is not None:
+            await stack.halt()
+        if receiver is not None:
+            await receiver.close()
+        if master is not None:
+            await master.daemon.stop()
+        await link.close()
+        await peer.close()
+
+
+def _forward(master: SimMaster | None, t_s: float, sender: str, data: bytes) -> None:
+    assert master is not None
+    master.on_datagram(t_s, sender, data)
+
+
+# ----- reading the peer's packets -----
+
+def is_extpos(p: ReceivedPacket) -> bool:
+    return (p.port, p.channel, p.data[:1]) == (c.PORT_LOCALIZATION, c.LOC_CH_GENERIC, bytes([c.LOC_EXT_POSE]))
+
+
+def is_notify(p: ReceivedPacket) -> bool:
+    return p.port == c.PORT_COMMANDER_GENERIC and p.channel == c.GENERIC_CH_META
+
+
+def hl_commands(packets: Sequence[ReceivedPacket]) -> list[object]:
+    return [c.decode_hl(p.data) for p in packets if p.port == c.PORT_SETPOINT_HL]
+
+
+def uploads(packets: Sequence[ReceivedPacket]) -> list[bytes]:
+    """Trajectory memory as each define_trajectory found it, rebuilt from the MEM writes."""
+    memory = bytearray(4096)
+    out = []
+    for p in packets:
+        if p.port == c.PORT_MEM and p.channel == 2:
+            _mem_id, addr = c.MEM_ADDR.unpack_from(p.data)
+            chunk = p.data[c.MEM_ADDR.size:]
+            memory[addr:addr + len(chunk)] = chunk
+        elif is_hl(c.HL_DEFINE_TRAJECTORY)(p):
+            define = c.decode_hl(p.data)
+            assert isinstance(define, c.DefineTrajectory)
+            out.append(bytes(memory[define.offset:define.offset + define.n_pieces * c.POLY4D.size]))
+    return out
+
+
+def packed(plan: FlightPlan) -> bytes:
+    """The plan as the firmware's Poly4D layout (the peer's codec, not cflib's)."""
+    return b"".join(c.POLY4D.pack(*p.x, *p.y, *p.z, *p.yaw, p.duration_s) for p in plan.pieces)
+
+
+def decoded(blob: bytes) -> FlightPlan:
+    size = c.POLY4D.size
+    pieces = tuple(c.decode_poly4d(blob[i:i + size]) for i in range(0, len(blob), size))
+    return FlightPlan(pieces, (pieces[0].x[0], pieces[0].y[0], pieces[0].z[0]))
+
+
+def assert_notify_before_every_hl(packets: Sequence[ReceivedPacket]) -> None:
+    """Each HL command follows a notify-setpoint-stop; a start follows its define."""
+    seq = [p for p in packets if is_notify(p) or p.port == c.PORT_SETPOINT_HL]
+    for i, p in enumerate(seq):
+        if p.port != c.PORT_SETPOINT_HL:
+            continue
+        before = seq[i - 1] if i > 0 else None
+        if p.data[0] == c.HL_START_TRAJECTORY_2:
+            assert before is not None and is_hl(c.HL_DEFINE_TRAJECTORY)(before), i
+        else:
+            assert before is not None and is_notify(before), (i, c.decode_hl(p.data))
+
+
+def flown(stack: HwStack) -> list[tuple[float, FlyTrajectory]]:
+    return [(t, cmd) for t, cmd in stack.sent if isinstance(cmd, FlyTrajectory)]
+
+
+# ----- the scenario -----
+
+async def test_grab_scenario_flies_through_cflib_and_the_crtp_peer() -> None:
+    async with hw_stack() as stack:
+        deliver = await stack.watch.reach(Mode.DELIVER)
+        taken = await stack.watch.reach(Mode.HOVER, since=stack.watch.marks.index(deliver))
+        await stack.halt()
+        n_sent = stack.link.stats.extpose_sent
+        await stack.peer.wait_for(is_extpos, count=n_sent, timeout_s=WAIT_S)  # every pose arrived
+    packets, watch, sim = stack.peer.packets, stack.watch, stack.sim
+    sim_s = stack.master.stats.sim_t_s
+    n_extpos = sum(map(is_extpos, packets))
+
+    # mocap → extpos at the mocap rate, counted against simulated time: every frame reached the
+    # daemon, and each one's pose was sent (and arrived) unless a newer one overtook it in the lane
+    frames = stack.daemon.stats.mocap_frames
+    assert frames == round(sim_s * sim.config.mocap.rate_hz) and stack.master.stats.datagrams_lost == 0
+    assert n_extpos == n_sent == frames - stack.daemon.sender.stats.poses_superseded
+    assert n_extpos / sim_s == pytest.approx(sim.config.mocap.rate_hz, rel=0.15)
+
+    # the whole cycle, in order, and the take-off as one HL takeoff packet
+    assert watch.modes()[:len(FLIGHT_MODES) + 1] == [*FLIGHT_MODES, "HOVER"]
+    hl = hl_commands(packets)
+    takeoff = TakeOff(sim.config.slingshot.hover_m[2], sim.config.drone.takeoff_duration_s)
+    assert hl[0] == takeoff and [cmd for cmd in hl if isinstance(cmd, TakeOff)] == [takeoff]
+    assert_notify_before_every_hl(packets)
+
+    # every FlyTrajectory the daemon sent is in trajectory memory byte for byte, then define + start
+    trajectories = flown(stack)
+    blobs = uploads(packets)
+    assert len(trajectories) == len(blobs) >= 3  # projectile, search square, return
+    for (_t, cmd), blob in zip(trajectories, blobs, strict=True):
+        assert blob == packed(cmd.plan)
+    starts = [cmd for cmd in hl if isinstance(cmd, c.StartTrajectory)]
+    defines = [cmd for cmd in hl if isinstance(cmd, c.DefineTrajectory)]
+    assert defines == [c.DefineTrajectory(1, 0, len(cmd.plan.pieces), 0) for _, cmd in trajectories]
+    assert starts == [c.StartTrajectory(1, 1.0, False, False)] * len(trajectories)
+
+    # the return trajectory: sent on entering RETURN, from where the drone was, ending at p_des
+    ret = next(m for m in watch.marks if m.transition.to_mode is Mode.RETURN)
+    t_ret, ret_cmd = next((t, cmd) for t, cmd in trajectories if t >= ret.transition.t_s)
+    ret_plan = decoded(blobs[trajectories.index((t_ret, ret_cmd))])
+    p_des = sim.config.slingshot.hover_m
+    assert plan_end_m(ret_plan) == pytest.approx(p_des, abs=1e-4)
+    assert ret.snapshot.drone is not None
+    assert ret_plan.start_m == pytest.approx(ret.snapshot.drone.position_m, abs=1e-4)
+
+    # outcome, from the sim's truth: back at p_des holding the object it was thrown at
+    attempt = sim.user.attempts[0]
+    assert attempt.target is not None and deliver.holding == attempt.target
+    assert norm(sub(deliver.drone_m, p_des)) < NEAR_M
+    assert attempt.outcome == "success" and taken.transition.reason.startswith("deliver: object taken")
+    assert stack.vehicle.log.rejected == []
+
+
+# ----- faults -----
+
+async def test_silent_peer_holds_then_lands_by_the_stale_telemetry_rule() -> None:
+    async with hw_stack() as stack:
+        watch = stack.watch
+        fly = await watch.reach(Mode.PROJECTILE)
+        # in flight: silence mid-upload would stall the command lane for the upload's 5 s timeout
+        await stack.peer.wait_for(is_hl(c.HL_START_TRAJECTORY_2), since=fly.n_packets, timeout_s=WAIT_S)
+        mark = len(stack.peer.packets)
+        stack.peer.silent = True  # a dead radio: nothing answered, nothing executed
+        hold = await watch.reach(Mode.HOVER, since=watch.marks.index(fly))
+        land = await watch.reach(Mode.LANDING, since=watch.marks.index(hold))
+    limit_s = stack.sim.config.safety.telemetry_stale_s
+    assert hold.transition.reason.startswith("telemetry stale") and hold.transition.reason.endswith("holding")
+    assert land.transition.reason.startswith("telemetry stale") and "landing" in land.transition.reason
+    assert hold.previous is not None and hold.previous.health.telemetry_age_s <= limit_s
+    assert stack.daemon.stats.link_lost
+    # hold: a go_to to where mocap last saw the drone left before cflib's link was declared lost
+    after = stack.peer.packets[mark:]
+    hl_after = hl_commands(after)
+    assert hold.snapshot.drone is not None
+    assert len(hl_after) == 1 and isinstance(hl_after[0], GoTo)
+    assert hl_after[0].position_m == pytest.approx(hold.snapshot.drone.position_m, abs=1e-5)
+    assert_notify_before_every_hl(after)
+    # land: the core commanded it, but over a lost link CrazyflieLink refuses every command
+    assert not any(isinstance(cmd, Land) for _, cmd in stack.sent)
+    late = stack.peer.packets[land.n_packets:]
+    assert not [p for p in late if p.port == c.PORT_SETPOINT_HL or is_extpos(p)]
+    assert stack.daemon.sender.stats.failed > 0
+
+
+async def test_mocap_blackout_holds_then_lands_with_the_packets_to_prove_it() -> None:
+    async with hw_stack() as stack:
+        watch = stack.watch
+        fly = await watch.reach(Mode.PROJECTILE)
+        stack.master.mocap_paused = True
+        hold = await watch.reach(Mode.HOVER, since=watch.marks.index(fly))
+        land = await watch.reach(Mode.LANDING, since=watch.marks.index(hold))
+        await stack.peer.wait_for_command(Land, timeout_s=WAIT_S)
+    limit_s = stack.sim.config.safety.mocap_stale_s
+    # each rule fired at the first tick past its limit (on the daemon's clock)
+    assert hold.transition.reason.startswith("mocap stale") and hold.transition.reason.endswith("holding")
+    assert hold.previous is not None
+    assert hold.previous.health.mocap_age_s <= limit_s < hold.snapshot.health.mocap_age_s
+    assert land.transition.reason.startswith("mocap stale") and "landing" in land.transition.reason
+    assert land.previous is not None
+    assert land.previous.health.mocap_age_s <= STALE_LAND_FACTOR * limit_s < land.snapshot.health.mocap_age_s
+    # the packets: hold = go_to the last mocap position, then land; no extpos without mocap
+    goto, land_cmd = hl_commands(stack.peer.packets[hold.n_packets:])[:2]
+    assert hold.snapshot.drone is not None and isinstance(goto, GoTo)
+    assert goto.position_m == pytest.approx(hold.snapshot.drone.position_m, abs=1e-5)
+    assert land_cmd == Land(stack.sim.config.drone.land_duration_s)
+    assert_notify_before_every_hl(stack.peer.packets)
+    assert not any(map(is_extpos, stack.peer.packets[hold.n_packets:]))
+    assert [cmd for _, cmd in stack.vehicle.log.applied if isinstance(cmd, Land)] == [land_cmd]  # executed
+    assert stack.master.stats.datagrams_withheld > 0
+
+
+async def test_seventy_degree_roll_in_telemetry_is_an_estop_packet_with_no_hl_after() -> None:
+    async with hw_stack() as stack:
+        watch = stack.watch
+        await watch.reach(Mode.HOVER)
+        stack.peer.roll_override_deg = 70.0
+        estop = await watch.reach(Mode.ESTOP)
+        got = await stack.peer.wait_for(lambda p: p.port == c.PORT_SUPERVISOR, timeout_s=WAIT_S)
+        await watch.tick_at(estop.transition.t_s + 1.0)  # 30 more ticks: nothing else may fly it
+    assert estop.transition.from_mode is Mode.HOVER
+    assert estop.transition.reason.startswith("e-stop: telemetry tilt 1.22 rad")
+    assert (got[0].channel, got[0].data) == (c.SUPERVISOR_CH_COMMAND, bytes([c.SUPERVISOR_EMERGENCY_STOP]))
+    assert [cmd for _, cmd in stack.vehicle.log.applied if isinstance(cmd, EmergencyStop)]
+    i_estop = stack.peer.packets.index(got[0])
+    assert not [p for p in stack.peer.packets[i_estop:] if p.port == c.PORT_SETPOINT_HL]
+    flight = [cmd for _, cmd in stack.sent if not isinstance(cmd, ExternalPose)]
+    assert isinstance(flight[-1], EmergencyStop)
+    assert stack.sim.firmware.estop_latched and not stack.sim.world.motors_on

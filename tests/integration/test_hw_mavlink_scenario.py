@@ -1,0 +1,387 @@
+"""The demo scenario behind MAVLink: sim ↔ MAVLink peer ↔ pymavlink (MavlinkLink) ↔ daemon.
+
+The simulator is the vehicle inside the ArduPilot-flavoured MAVLink peer
+(tests/peers/sim_vehicle.py as its provider and sink); the daemon reaches it only through
+MavlinkLink → pymavlink → UDP 127.0.0.1, and sees it only through real Vicon datagrams and
+LOCAL_POSITION_NED/ATTITUDE. The peer and the link keep wall-clock timers, so the master is
+paced at speed 1.0. Assertions are on the MAVLink messages the peer received and on what the
+core did; times are the daemon's clock or the messages' own stamps, never a deadline.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import contextlib
+import math
+from collections.abc import AsyncIterator, Callable, Sequence
+from dataclasses import dataclass, field
+from typing import TypeVar
+
+import numpy as np
+import pytest
+from pymavlink.dialects.v20 import ardupilotmega as mav2
+
+from slingdrone_server.config import SlingDroneConfig, replace
+from slingdrone_server.core.flightplan import evaluate
+from slingdrone_server.core.geometry import Vec3, norm, sub
+from slingdrone_server.core.snapshot import Mode, Snapshot, Transition
+from slingdrone_server.core.vehicle import (
+    DroneCommand,
+    EmergencyStop,
+    ExternalPose,
+    FlyTrajectory,
+    Grip,
+    HoverAt,
+    Land,
+    TakeOff,
+)
+from slingdrone_server.daemon import Daemon
+from slingdrone_server.daemon_sim import SimMaster
+from slingdrone_server.drones.mavlink import MavlinkLink, make_link
+from slingdrone_server.mocap.receiver import UdpMocapReceiver, open_receiver
+from slingdrone_server.sim.loop import SimWorld
+from tests.peers.mavlink_peer import MavlinkPeer, Received, ned, world
+from tests.peers.sim_vehicle import SimVehicle
+
+SEED = 4  # grab scenario: the first throw is released early (≈ 8 s) and delivered by ≈ 16 s
+WAIT_S = 60.0
+T = TypeVar("T")
+NEAR_M = 0.05  # the core's "at p_des"
+FLIGHT_MODES = ("TAKEOFF", "HOVER", "SLINGSHOT", "RELEASED", "PROJECTILE", "SEARCH", "RETURN", "DELIVER")
+SETPOINT, POSE = "SET_POSITION_TARGET_LOCAL_NED", "VISION_POSITION_ESTIMATE"
+MOVING_MASK = 2048  # position + velocity + acceleration + yaw
+HOLD_MASK = 2552  # position + yaw
+ON_PLAN_M = 2e-3  # time_boot_ms is rounded to 1 ms: ≤ 0.5 ms × 1 m/s, plus float32
+ARM, SET_MODE, TAKEOFF_CMD = mav2.MAV_CMD_COMPONENT_ARM_DISARM, mav2.MAV_CMD_DO_SET_MODE, mav2.MAV_CMD_NAV_TAKEOFF
+FORCE_DISARM = 21196
+COPTER_GUIDED = 4
+
+
+@dataclass(frozen=True, slots=True)
+class Mark:
+    """A transition with what held at its tick: snapshot, the sim's truth, the message count."""
+
+    transition: Transition
+    snapshot: Snapshot
+    previous: Snapshot | None  # the tick before
+    holding: str | None
+    drone_m: Vec3
+    n_received: int
+
+
+class ModeWatch:
+    """An Output recording each transition (with the sim's truth) and waking whoever waits."""
+
+    def __init__(self, sim: SimWorld, peer: MavlinkPeer) -> None:
+        self._sim, self._peer = sim, peer
+        self.marks: list[Mark] = []
+        self._last: Snapshot | None = None
+        self._ticked = asyncio.Event()
+
+    async def start(self) -> None: ...
+
+    async def stop(self) -> None: ...
+
+    def publish(self, snapshot: Snapshot, transitions: Sequence[Transition]) -> None:
+        world_ = self._sim.world
+        for tr in transitions:
+            self.marks.append(Mark(tr, snapshot, self._last, world_.holding, world_.drone_position_m,
+                                   len(self._peer.received)))
+        self._last = snapshot
+        self._ticked.set()
+
+    async def _until(self, found: Callable[[], T | None]) -> T:
+        async with asyncio.timeout(WAIT_S):
+            while (hit := found()) is None:
+                self._ticked.clear()
+                await self._ticked.wait()
+            return hit
+
+    async def reach(self, mode: Mode, since: int = 0) -> Mark:
+        """The first transition into ``mode`` from mark index ``since`` on (waits for it)."""
+        return await self._until(
+            lambda: next((m for m in self.marks[since:] if m.transition.to_mode is mode), None))
+
+    async def tick_at(self, t_s: float) -> Snapshot:
+        """The first snapshot ticked at ``t_s`` (the daemon's clock) or later (waits for it)."""
+        return await self._until(lambda: self._last if self._last and self._last.t_s >= t_s else None)
+
+    def modes(self) -> list[str]:
+        return [m.transition.to_mode.value for m in self.marks]
+
+
+@dataclass(slots=True)
+class HwStack:
+    sim: SimWorld
+    vehicle: SimVehicle
+    peer: MavlinkPeer
+    link: MavlinkLink
+    daemon: Daemon
+    master: SimMaster
+    watch: ModeWatch
+    sent: list[tuple[float, DroneCommand]]
+    stop: asyncio.Event = field(default_factory=asyncio.Event)
+    run: asyncio.Task[None] | None = None
+
+    async def halt(self) -> None:
+        """Stop the master and let the daemon hand the link what it still had."""
+        self.stop.set()
+        if self.run is not None:
+            await self.run
+        await self.daemon.sender.flush()
+
+    def after(self, mark: Mark, kind: str | None = None) -> list[Received]:
+        return [m for m in self.peer.received[mark.n_received:] if kind is None or m.type == kind]
+
+
+def grab_config() -> SlingDroneConfig:
+    cfg = SlingDroneConfig()
+    for key, value in {"sim.scenario": "grab", "sim.seed": SEED, "mocap.port": 0, "drone.link": "mavlink"}.items():
+        cfg = replace(cfg, key, value)
+    return cfg
+
+
+@contextlib.asynccontextmanager
+async def hw_stack() -> AsyncIterator[HwStack]:
+    """Sim inside the MAVLink peer, MavlinkLink to it, daemon, Vicon receiver, paced master running."""
+    cfg = grab_config()
+    sim = SimWorld(cfg)
+    vehicle = SimVehicle(sim)
+    peer = MavlinkPeer(vehicle, vehicle, autopilot="ardupilot")
+    await peer.start()
+    master: SimMaster | None = None
+
+    def now() -> float:
+        return master.now() if master is not None else 0.0
+
+    link = make_link(cfg, uri=peer.uri, now=now)
+    receiver: UdpMocapReceiver | None = None
+    stack: HwStack | None = None
+    try:
+        await link.connect()
+        watch = ModeWatch(sim, peer)
+        sent: list[tuple[float, DroneCommand]] = []
+        daemon = Daemon(cfg, link, [watch], now=now, on_command=lambda t, cmd: sent.append((t, cmd)))
+        receiver = await open_receiver(cfg.mocap, now=now, queue_size=0, on_frame=daemon.on_mocap_frame,
+                                       on_datagram=lambda t, s, d: _forward(master, t, s, d))
+        master = SimMaster(sim, daemon, link, receiver.port, 1.0, push_telemetry=False, wall_clock=True)
+        await daemon.start()
+        daemon.spawn(daemon.consume_telemetry(), "telemetry")
+        stack = HwStack(sim, vehicle, peer, link, daemon, master, watch, sent)
+        stack.run = asyncio.get_running_loop().create_task(master.run(None, stack.stop))
+        yield stack
+    finally:
+        if stack is not None:
+            await stack.halt()
+        if receiver is not None:
+            await receiver.close()
+        if master is not None:
+            await master.daemon.stop()
+        await link.close()
+        await peer.close()
+
+
+def _forward(master: SimMaster | None, t_s: float, sender: str, data: bytes) -> None:
+    assert master is not None
+    master.on_datagram(t_s, sender, data)
+
+
+# ----- reading the peer's messages -----
+
+def ned_of(m: Received, prefix: str = "") -> np.ndarray:
+    return np.array([m.fields[prefix + "x"], m.fields[prefix + "y"], m.fields[prefix + "z"]])
+
+
+def commands_long(messages: Sequence[Received]) -> list[Received]:
+    """COMMAND_LONGs other than the stream-rate requests, in arrival order."""
+    return [m for m in messages if m.type == "COMMAND_LONG"
+            and m.fields["command"] != mav2.MAV_CMD_SET_MESSAGE_INTERVAL]
+
+
+def is_force_disarm(m: Received) -> bool:
+    f = m.fields
+    return f["command"] == ARM and f["param1"] == 0 and int(f["param2"]) == FORCE_DISARM
+
+
+def _starts(cmd: HoverAt | FlyTrajectory, m: Received) -> bool:
+    """``m`` is the first sample the link streams for ``cmd``."""
+    if isinstance(cmd, HoverAt):
+        return m.fields["type_mask"] == HOLD_MASK and np.allclose(ned_of(m), ned(cmd.position_m), atol=1e-5)
+    start_m = evaluate(cmd.plan, 0.0)[0]
+    return m.fields["type_mask"] == MOVING_MASK and np.allclose(ned_of(m), ned(start_m), atol=1e-5)
+
+
+def _on(cmd: HoverAt | FlyTrajectory, m: Received, elapsed_s: float) -> bool:
+    """``m`` is ``cmd`` sampled ``elapsed_s`` after its first sample (NED, time from the stamps)."""
+    if isinstance(cmd, HoverAt):
+        return _starts(cmd, m)
+    plan_s = elapsed_s / cmd.time_scale
+    pos, vel, _acc = evaluate(cmd.plan, min(plan_s, cmd.plan.duration_s))
+    if plan_s > cmd.plan.duration_s + 2e-3:  # over: the link holds the end
+        return m.fields["type_mask"] == HOLD_MASK and np.allclose(ned_of(m), ned(pos), atol=ON_PLAN_M)
+    return (np.allclose(ned_of(m), ned(pos), atol=ON_PLAN_M)
+            and np.allclose(ned_of(m, "v"), ned(vel) / cmd.time_scale, atol=1e-2))
+
+
+def attribute_setpoints(setpoints: Sequence[Received], motions: Sequence[HoverAt | FlyTrajectory]) -> list[int]:
+    """How many streamed setpoints belong to each motion the daemon sent, in order.
+
+    Every setpoint must either start the next motion or be the current one sampled at the
+    time its stamp says; anything else (a setpoint nobody commanded, off the plan, out of
+    order) fails here.
+    """
+    counts = [0] * len(motions)
+    k, t0_ms = -1, 0
+    for i, m in enumerate(setpoints):
+        if k + 1 < len(motions) and _starts(motions[k + 1], m):
+            k, t0_ms = k + 1, m.fields["time_boot_ms"]
+        else:
+            assert k >= 0 and _on(motions[k], m, (m.fields["time_boot_ms"] - t0_ms) / 1000.0), (i, m, k)
+        counts[k] += 1
+    return counts
+
+
+def motions_sent(stack: HwStack) -> list[HoverAt | FlyTrajectory]:
+    return [cmd for _, cmd in stack.sent if isinstance(cmd, (HoverAt, FlyTrajectory))]
+
+
+# ----- the scenario -----
+
+async def test_grab_scenario_flies_through_pymavlink_and_the_mavlink_peer() -> None:
+    async with hw_stack() as stack:
+        deliver = await stack.watch.reach(Mode.DELIVER)
+        taken = await stack.watch.reach(Mode.HOVER, since=stack.watch.marks.index(deliver))
+        await stack.halt()
+        await stack.peer.wait_until(lambda: len(stack.peer.messages(POSE)) >= stack.link.stats.poses_sent)
+    peer, watch, sim, cfg = stack.peer, stack.watch, stack.sim, stack.sim.config
+    sim_s = stack.master.stats.sim_t_s
+
+    # mocap → VISION_POSITION_ESTIMATE, one per frame, at the mocap rate counted in sim time
+    poses = peer.messages(POSE)
+    stamps_s = [m.fields["usec"] / 1e6 for m in poses]
+    assert len(poses) == stack.link.stats.poses_sent == stack.daemon.stats.mocap_frames
+    assert stamps_s == sorted(set(stamps_s))
+    assert len(poses) / sim_s == pytest.approx(cfg.mocap.rate_hz, rel=0.05)
+    assert (len(poses) - 1) / (stamps_s[-1] - stamps_s[0]) == pytest.approx(cfg.mocap.rate_hz, rel=0.02)
+
+    # the whole cycle in order; the take-off as GUIDED, arm, NAV_TAKEOFF (ACKed and executed)
+    assert watch.modes()[:len(FLIGHT_MODES) + 1] == [*FLIGHT_MODES, "HOVER"]
+    set_mode, arm, takeoff = commands_long(peer.received)[:3]
+    assert (set_mode.fields["command"], set_mode.fields["param2"]) == (SET_MODE, COPTER_GUIDED)
+    assert (arm.fields["command"], arm.fields["param1"]) == (ARM, 1)
+    assert takeoff.fields["command"] == TAKEOFF_CMD
+    assert takeoff.fields["param7"] == pytest.approx(cfg.slingshot.hover_m[2], abs=0.02)
+    assert len(peer.commands(TAKEOFF_CMD)) == 1 and stack.link.flight_mode == "GUIDED"
+    assert [cmd for _, cmd in stack.vehicle.log.applied if isinstance(cmd, TakeOff)]
+
+    # every SET_POSITION_TARGET_LOCAL_NED is a sample of what the daemon sent, in order;
+    # the projectile, search square and return are each streamed along their plan
+    motions = motions_sent(stack)
+    setpoints = peer.messages(SETPOINT)
+    counts = attribute_setpoints(setpoints, motions)
+    assert all(counts) and sum(counts) == len(setpoints) == stack.link.stats.setpoints_sent
+    flights = [(cmd, n) for cmd, n in zip(motions, counts, strict=True) if isinstance(cmd, FlyTrajectory)]
+    assert len(flights) == 3
+    rate_hz = cfg.drone.mavlink_setpoint_rate_hz
+    projectile, _search, back = flights
+    for cmd, n in (projectile, back):  # flown to the end: ≥ ~ the plan's duration at the stream rate
+        assert n >= 0.8 * cmd.plan.duration_s * rate_hz
+    assert all(m.fields["target_system"] == 1 and m.fields["coordinate_frame"] == mav2.MAV_FRAME_LOCAL_NED
+               for m in setpoints)
+
+    # the return: commanded on entering RETURN, from where the drone was, ending at p_des
+    ret = next(m for m in watch.marks if m.transition.to_mode is Mode.RETURN)
+    p_des = cfg.slingshot.hover_m
+    assert evaluate(back[0].plan, back[0].plan.duration_s)[0] == pytest.approx(p_des, abs=1e-4)
+    assert ret.snapshot.drone is not None
+    assert back[0].plan.start_m == pytest.approx(ret.snapshot.drone.position_m, abs=1e-4)
+    assert world(ned_of(setpoints[-1])) == pytest.approx(p_des, abs=1e-5)  # delivered: held at p_des
+
+    # the gripper: one DO_GRIPPER grab entering SEARCH, released after the object was taken
+    grips = peer.commands(mav2.MAV_CMD_DO_GRIPPER)
+    actions = [int(m.fields["param2"]) for m in grips]
+    assert actions[:2] == [mav2.GRIPPER_ACTION_GRAB, mav2.GRIPPER_ACTION_RELEASE]
+    search = next(m for m in watch.marks if m.transition.to_mode is Mode.SEARCH)
+    assert grips[0] in stack.after(search) and grips[1] in stack.after(taken)
+    assert [cmd for _, cmd in stack.vehicle.log.applied if isinstance(cmd, Grip)][0] == Grip(closed=True)
+
+    # outcome, from the sim's truth: back at p_des holding the object it was thrown at
+    attempt = sim.user.attempts[0]
+    assert attempt.target is not None and deliver.holding == attempt.target
+    assert norm(sub(deliver.drone_m, p_des)) < NEAR_M
+    assert attempt.outcome == "success" and taken.transition.reason.startswith("deliver: object taken")
+    assert stack.vehicle.log.rejected == []
+    print(f"\nmavlink scenario: {sim_s:.1f} s sim; received {len(peer.received)} messages: "
+          f"{len(poses)} {POSE}, {len(setpoints)} {SETPOINT} (per motion {counts}), "
+          f"{len(commands_long(peer.received))} COMMAND_LONG, {len(peer.messages('HEARTBEAT'))} HEARTBEAT")
+
+
+# ----- faults -----
+
+async def test_silent_peer_holds_then_lands_by_the_stale_telemetry_rule() -> None:
+    async with hw_stack() as stack:
+        watch, peer = stack.watch, stack.peer
+        fly = await watch.reach(Mode.PROJECTILE)
+        await peer.wait_until(lambda: [m for m in stack.after(fly, SETPOINT) if m.fields["type_mask"] == MOVING_MASK])
+        stack.peer.silent = True  # a dead radio: no HEARTBEAT, no telemetry, nothing executed
+        hold = await watch.reach(Mode.HOVER, since=watch.marks.index(fly))
+        land = await watch.reach(Mode.LANDING, since=watch.marks.index(hold))
+    limit_s = stack.sim.config.safety.telemetry_stale_s
+    assert hold.transition.reason.startswith("telemetry stale") and hold.transition.reason.endswith("holding")
+    assert land.transition.reason.startswith("telemetry stale") and "landing" in land.transition.reason
+    assert hold.previous is not None and hold.previous.health.telemetry_age_s <= limit_s
+    assert stack.daemon.stats.link_lost
+    # hold: position-only setpoints at where mocap last saw the drone, sent while the link was up
+    assert hold.snapshot.drone is not None
+    holds = stack.after(hold, SETPOINT)
+    assert holds and all(m.fields["type_mask"] == HOLD_MASK for m in holds)
+    assert all(world(ned_of(m)) == pytest.approx(hold.snapshot.drone.position_m, abs=1e-5) for m in holds)
+    # land: the core commanded it, but HEARTBEAT had been missing for link_timeout_s by then:
+    # the link refuses every command, stops streaming; only its own GCS HEARTBEAT goes on
+    assert not any(isinstance(cmd, Land) for _, cmd in stack.sent) and stack.daemon.sender.stats.failed > 0
+    assert not stack.peer.commands(mav2.MAV_CMD_NAV_LAND)
+    assert {m.type for m in stack.after(land)} <= {"HEARTBEAT"}
+
+
+async def test_mocap_blackout_holds_then_lands_with_nav_land() -> None:
+    async with hw_stack() as stack:
+        watch = stack.watch
+        fly = await watch.reach(Mode.PROJECTILE)
+        stack.master.mocap_paused = True
+        hold = await watch.reach(Mode.HOVER, since=watch.marks.index(fly))
+        land = await watch.reach(Mode.LANDING, since=watch.marks.index(hold))
+        nav_land = await stack.peer.wait_until(lambda: stack.peer.commands(mav2.MAV_CMD_NAV_LAND))
+    assert hold.transition.reason.startswith("mocap stale") and hold.transition.reason.endswith("holding")
+    assert land.transition.reason.startswith("mocap stale") and "landing" in land.transition.reason
+    # hold = position setpoints at the last mocap position, then NAV_LAND, then no setpoints
+    assert hold.snapshot.drone is not None
+    setpoints_held = [m for m in stack.after(hold, SETPOINT) if m.t_s < nav_land[0].t_s]
+    assert setpoints_held and all(m.fields["type_mask"] == HOLD_MASK for m in setpoints_held)
+    assert all(world(ned_of(m)) == pytest.approx(hold.snapshot.drone.position_m, abs=1e-5)
+               for m in setpoints_held)
+    assert [m for m in stack.after(hold, SETPOINT) if m.t_s > nav_land[0].t_s] == []
+    assert len(nav_land) == 1 and not stack.after(hold, POSE)  # no mocap, no vision pose
+    assert [cmd for _, cmd in stack.vehicle.log.applied if isinstance(cmd, Land)]  # executed
+    assert stack.master.stats.datagrams_withheld > 0
+
+
+async def test_seventy_degree_roll_is_a_force_disarm_with_no_setpoint_after() -> None:
+    async with hw_stack() as stack:
+        watch = stack.watch
+        await watch.reach(Mode.HOVER)
+        stack.peer.roll_override_deg = 70.0
+        estop = await watch.reach(Mode.ESTOP)
+        disarms = await stack.peer.wait_until(
+            lambda: [m for m in stack.peer.messages("COMMAND_LONG") if is_force_disarm(m)])
+        await watch.tick_at(estop.transition.t_s + 1.0)  # 30 more ticks: nothing else may fly it
+    assert estop.transition.from_mode is Mode.HOVER
+    assert estop.transition.reason.startswith(f"e-stop: telemetry tilt {math.radians(70.0):.2f} rad")
+    after = stack.peer.received[stack.peer.received.index(disarms[0]):]
+    assert [m for m in after if m.type == SETPOINT] == []
+    later_commands = commands_long(after)
+    assert all(map(is_force_disarm, later_commands)) and len(later_commands) == 3  # sent, then 2 repeats
+    assert [m.fields["confirmation"] for m in later_commands] == [0, 1, 2]
+    flight = [cmd for _, cmd in stack.sent if not isinstance(cmd, ExternalPose)]
+    assert isinstance(flight[-1], EmergencyStop)
+    assert [cmd for _, cmd in stack.vehicle.log.applied if isinstance(cmd, EmergencyStop)]
+    assert stack.sim.firmware.estop_latched and not stack.sim.world.motors_on
