@@ -98,8 +98,10 @@ class CommandSender:
             await self._link.send(cmd)
         except LinkError as exc:
             self.stats.failed += 1
-            self.stats.last_error = f"{type(cmd).__name__}: {exc}"
-            log.warning("drone link refused %s: %s", type(cmd).__name__, exc)
+            error = f"{type(cmd).__name__}: {exc}"
+            if error != self.stats.last_error:  # a dead link refuses 100 poses/s: log changes only
+                log.warning("drone link refused %s (failures so far: %d)", error, self.stats.failed)
+            self.stats.last_error = error
             return
         self.stats.sent += 1
         if self._on_sent is not None:

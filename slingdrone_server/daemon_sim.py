@@ -96,10 +96,10 @@ class SimMaster:
                 if self._wall_clock:
                     await self._sleep_until(self.t_s)  # the sim never runs ahead of the stamps
                 await self._step(sock)
-                if self.speed is not None and not self._wall_clock:
-                    await self._sleep_until(self.t_s)
-                elif step % YIELD_EVERY_STEPS == 0:
+                if self.speed is None and step % YIELD_EVERY_STEPS == 0:
                     await asyncio.sleep(0)
+                elif self.speed is not None and not self._wall_clock:
+                    await self._sleep_until(self.t_s)
         self.stats.sim_t_s = self.t_s
 
     async def _step(self, sock: socket.socket) -> None:

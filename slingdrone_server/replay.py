@@ -8,9 +8,11 @@ Event order reproduces the live run:
 - Our MCAP recordings hold every input in the order the daemon saw it, and every tick: replay
   feeds each datagram, telemetry sample and operator request in file order and runs each tick
   at its recorded ``t_s`` (``Daemon.tick_at``), so transitions come out bit for bit.
-- Foreign captures have no ticks: 30 Hz ticks are synthesized like the demo's lockstep does —
-  before the first record at a later time t, ``advance_to(current time)`` runs the ticks due
-  so far, so ticks at times ≤ t_data run after the data at t_data. A foreign capture has no
+- Foreign captures have no ticks: 30 Hz ticks are synthesized like the demo's lockstep does
+  (data of step t in, then ``advance_to(t)``): before the first record at a later time,
+  ``advance_to(current time)`` runs the ticks due so far, so ticks at times ≤ t_data run
+  after the data at t_data — a tick at T has seen every datagram up to the first one at or
+  after T (its mocap may be up to one datagram period newer than T). A foreign capture has no
   operator either: a ``TakeOffRequest`` is injected right after the first frame that shows
   the drone body (the core refuses a take-off without fresh mocap), so the core leaves IDLE;
   ``--hover`` moves p_des onto the tracked body so it settles into HOVER.
@@ -32,6 +34,7 @@ from typing import Any
 from .config import SlingDroneConfig, replace
 from .core.geometry import Vec3
 from .core.requests import TakeOffRequest
+from .core.snapshot import Transition
 from .core.vehicle import DroneCommand, ExternalPose, Telemetry
 from .daemon import Daemon
 from .mocap.decoder import MocapDecoder, MocapKind
@@ -100,6 +103,8 @@ def replay_config(source: McapSource | CaptureSource, options: ReplayOptions) ->
     if kind not in KINDS:
         raise ReplayError(f"mocap kind {kind!r} has no datagrams to replay: pass --mocap vicon|natnet")
     config = replace(config, "mocap.kind", kind, source="replay")
+    if options.viewer:
+        config = replace(config, "viewer.enabled", True, source="--viewer")
     overrides = {
         "slingshot.hover_m": list(options.hover_m) if options.hover_m else None,
         "mocap.drone_body": body_name(options.drone_body, names) if options.drone_body else None,
@@ -140,7 +145,9 @@ class ReplayRun:
         self.last_t_s = 0.0
         self.wall_s = 0.0
         self.takeoff: dict[str, Any] = {"injected": False}
-        self.recorded: dict[str, list[Any]] = {"transitions": [], "commands": [], "ticks": []}
+        self.recorded_ticks = 0
+        self.recorded_transitions: list[Transition] = []
+        self.recorded_flight_commands: list[rs.CommandRecord] = []  # not the 100 Hz ExternalPose
         self.flight_commands: list[Any] = []
         self.refusal_mismatches = 0
         self._pace_origin: tuple[float, float] | None = None
@@ -171,11 +178,15 @@ class ReplayRun:
         self.first_t_s = t_s if self.first_t_s is None else self.first_t_s
         self.last_t_s = max(self.last_t_s, t_s)
         if topic == rs.TOPIC_TICK:
-            self.recorded["ticks"].append(t_s)
+            self.recorded_ticks += 1
             self.daemon.tick_at(t_s)
             return
-        if topic in (rs.TOPIC_TRANSITION, rs.TOPIC_COMMAND):
-            self.recorded["transitions" if topic == rs.TOPIC_TRANSITION else "commands"].append(value)
+        if topic == rs.TOPIC_TRANSITION:
+            self.recorded_transitions.append(value)
+            return
+        if topic == rs.TOPIC_COMMAND:
+            if not isinstance(value.command, ExternalPose):
+                self.recorded_flight_commands.append(value)
             return
         if self.clock_s is None or t_s > self.clock_s:
             await self._time_passes(t_s)
@@ -236,6 +247,7 @@ class ReplayRun:
     # ----- the summary -----
 
     def summary(self) -> dict[str, Any]:
+        """run_summary's keys plus what the replay measured; only ``timing`` uses the wall clock."""
         d = self.daemon.stats
         out = run_summary(d.ticks, d.mocap_frames, d.transitions, self.decoder.stats)
         duration_s = self.last_t_s - (self.first_t_s or 0.0)
@@ -264,12 +276,10 @@ class ReplayRun:
 
     def _against_recording(self) -> dict[str, Any]:
         """Does this replay reproduce what the recording says the live run did?"""
-        rec = self.recorded
-        flight = [(c.t_s, rs.to_json(DroneCommand, c.command)) for c in rec["commands"]
-                  if not isinstance(c.command, ExternalPose)]
-        live = transitions_json(rec["transitions"])
+        flight = [(c.t_s, rs.to_json(DroneCommand, c.command)) for c in self.recorded_flight_commands]
+        live = transitions_json(self.recorded_transitions)
         return {
-            "ticks": len(rec["ticks"]),
+            "ticks": self.recorded_ticks,
             "transitions": live,
             "transitions_match": live == transitions_json(self.daemon.stats.transitions),
             "flight_commands": len(flight),
@@ -278,10 +288,15 @@ class ReplayRun:
         }
 
     def _warnings(self, bodies: dict[str, Any]) -> list[str]:
+        out = []
+        read = self.source.stats
+        if read.truncated:
+            why = read.warnings[-1] if read.warnings else "damaged"
+            out.append(f"the file is cut or damaged ({why}): replayed up to t={self.last_t_s:.3f} s")
         drone = self.config.mocap.drone_body
-        if drone in bodies or not bodies:
-            return []
-        return [f"drone body {drone!r} never seen (bodies: {', '.join(bodies)}); pass --drone"]
+        if bodies and drone not in bodies:
+            out.append(f"drone body {drone!r} never seen (bodies: {', '.join(bodies)}); pass --drone")
+        return out
 
 
 async def replay_file(path: str | Path, options: ReplayOptions,

@@ -114,7 +114,7 @@ class McapSource:
                     if isinstance(record, McapMessage):
                         break
             except _DAMAGE:
-                pass
+                return {}  # cut before its metadata: replay falls back to --config / defaults
         return {}
 
     def events(self) -> Iterator[Event]:
@@ -153,8 +153,6 @@ class McapSource:
 @dataclass(frozen=True, slots=True)
 class Prescan:
     datagrams: int
-    first_t_s: float
-    last_t_s: float
     natnet_names: dict[int, str]
 
 
@@ -181,17 +179,14 @@ class CaptureSource:
         return "natnet" if scores["natnet"] > scores["vicon"] else "vicon"
 
     def scan(self, kind: MocapKind) -> Prescan:
-        """Count the datagrams, find the time span and (NatNet) learn the MODELDEF names."""
+        """Count the datagrams (for the progress bar) and (NatNet) learn the MODELDEF names."""
         learner = MocapDecoder("natnet") if kind == "natnet" else None
-        count, first_t, last_t = 0, 0.0, 0.0
+        count = 0
         for dg in RecordingReader(self.path, fmt=self.format):
-            if count == 0:
-                first_t = dg.t_s
             count += 1
-            last_t = dg.t_s
             if learner is not None and dg.data[:2] != _NATNET_FRAME_ID:
                 learner.feed(dg.t_s, dg.sender, dg.data)  # SERVERINFO (version), MODELDEF (names)
-        self.prescan = Prescan(count, first_t, last_t, learner.names if learner else {})
+        self.prescan = Prescan(count, learner.names if learner else {})
         return self.prescan
 
     def fraction(self) -> float:
@@ -199,8 +194,9 @@ class CaptureSource:
         return min(1.0, self._done / total) if total else 0.0
 
     def events(self) -> Iterator[Event]:
-        t0 = self.prescan.first_t_s if self.prescan else 0.0
+        t0: float | None = None
         for dg in self._reader:
+            t0 = dg.t_s if t0 is None else t0
             self._done += 1
             self.stats.records += 1
             yield rs.TOPIC_DATAGRAM, RawDatagram(dg.t_s - t0, dg.sender, dg.port, dg.data)

@@ -164,7 +164,9 @@ class NatNetClient:
             self._gone = False
             await self._request_until(MessageId.CONNECT, self._info)
             await self._request_until(MessageId.REQUEST_MODELDEF, self._model)
-            log.info("NatNet %s %s: rigid bodies %s", self.server_info, self.server, self.names)
+            info = self.server_info
+            log.info("NatNet server %s:%d is %s, NatNet %s; rigid bodies %s", *self.server,
+                     info.app_name if info else "?", info.natnet_version if info else "?", self.names)
             await self._maintain()
             self.stats.reconnects += 1
             log.warning("NatNet server %s:%d went quiet or disconnected us: connecting again", *self.server)

@@ -50,7 +50,7 @@ class ViewerOutput:
         self._gui: GuiPanel | None = None
         self._gizmo: Node | None = None
         self._dragging = False  # touched only on viser's loop thread and read on ours
-        self.publish_count = 0
+        self.publish_count = 0  # ticks rendered (replay checks the viewer saw every one)
 
     @property
     def port(self) -> int:

@@ -226,7 +226,7 @@ class SceneView:
                 continue
             node.show(pose.position_m)
             node.set_color(HELD_OBJECT_RGB if name == held else TARGET_OBJECT_RGB if name == target else OBJECT_RGB)
-        if len(objects) != len(self._objects):
+        if objects.keys() != self._objects.keys():  # some body left the mocap stream
             for name, node in self._objects.items():
                 if name not in objects:
                     node.set_visible(False)

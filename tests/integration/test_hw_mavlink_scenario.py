@@ -226,17 +226,18 @@ def _on(cmd: HoverAt | FlyTrajectory, m: Received, elapsed_s: float) -> bool:
 def attribute_setpoints(setpoints: Sequence[Received], motions: Sequence[HoverAt | FlyTrajectory]) -> list[int]:
     """How many streamed setpoints belong to each motion the daemon sent, in order.
 
-    Every setpoint must either start the next motion or be the current one sampled at the
-    time its stamp says; anything else (a setpoint nobody commanded, off the plan, out of
-    order) fails here.
+    Every setpoint must be the current motion sampled at the time its stamp says, or else
+    the first sample of the next one; anything else (a setpoint nobody commanded, off the
+    plan, out of order) fails here. A motion indistinguishable from the one before it (the
+    same hold twice) may get none.
     """
     counts = [0] * len(motions)
     k, t0_ms = -1, 0
     for i, m in enumerate(setpoints):
-        if k + 1 < len(motions) and _starts(motions[k + 1], m):
+        fits = k >= 0 and _on(motions[k], m, (m.fields["time_boot_ms"] - t0_ms) / 1000.0)
+        if not fits:
+            assert k + 1 < len(motions) and _starts(motions[k + 1], m), (i, m, k)
             k, t0_ms = k + 1, m.fields["time_boot_ms"]
-        else:
-            assert k >= 0 and _on(motions[k], m, (m.fields["time_boot_ms"] - t0_ms) / 1000.0), (i, m, k)
         counts[k] += 1
     return counts
 
@@ -279,9 +280,9 @@ async def test_grab_scenario_flies_through_pymavlink_and_the_mavlink_peer() -> N
     motions = motions_sent(stack)
     setpoints = peer.messages(SETPOINT)
     counts = attribute_setpoints(setpoints, motions)
-    assert all(counts) and sum(counts) == len(setpoints) == stack.link.stats.setpoints_sent
+    assert sum(counts) == len(setpoints) == stack.link.stats.setpoints_sent
     flights = [(cmd, n) for cmd, n in zip(motions, counts, strict=True) if isinstance(cmd, FlyTrajectory)]
-    assert len(flights) == 3
+    assert len(flights) == 3 and all(n > 0 for _, n in flights)
     rate_hz = cfg.drone.mavlink_setpoint_rate_hz
     projectile, _search, back = flights
     for cmd, n in (projectile, back):  # flown to the end: ≥ ~ the plan's duration at the stream rate
@@ -385,3 +386,4 @@ async def test_seventy_degree_roll_is_a_force_disarm_with_no_setpoint_after() ->
     assert isinstance(flight[-1], EmergencyStop)
     assert [cmd for _, cmd in stack.vehicle.log.applied if isinstance(cmd, EmergencyStop)]
     assert stack.sim.firmware.estop_latched and not stack.sim.world.motors_on
+

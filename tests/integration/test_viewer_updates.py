@@ -15,7 +15,7 @@ from viser import _messages as viser_messages
 
 from slingdrone_server.config import replace
 from slingdrone_server.core.ballistics import dashed_segments
-from slingdrone_server.core.geometry import Pose, Vec3
+from slingdrone_server.core.geometry import Pose, Vec3, quat_from_euler_xyz
 from slingdrone_server.core.snapshot import Mode
 from slingdrone_server.outputs.viewer_scene import HELD_OBJECT_RGB, MAX_OBJECTS, OBJECT_RGB, TARGET_OBJECT_RGB
 from tests.integration.viewer_support import (
@@ -192,3 +192,16 @@ async def test_a_flood_of_mocap_bodies_is_bounded_not_drawn_forever() -> None:
         viewer.publish(make_snapshot(config, 0.0, objects=bodies), ())
         viewer.publish(make_snapshot(config, 0.1, objects=bodies), ())
         assert viewer.scene.dropped_objects == {f"junk{i}" for i in range(MAX_OBJECTS, MAX_OBJECTS + 36)}
+
+
+async def test_the_drone_is_placed_and_oriented_by_its_pose() -> None:
+    config = viewer_config()
+    pose = Pose((0.2, -0.1, 1.05), quat_from_euler_xyz(0.1, -0.2, 0.7))
+    async with running_viewer(config) as viewer, ViserWireClient(viewer.url) as client:
+        await client.wait_for(REPLAY_DONE)
+        viewer.publish(make_snapshot(config, 0.0, drone=pose), ())
+        await client.wait_for(position_of("/drone", pose.position_m))
+        x, y, z, w = pose.orientation
+        await client.wait_for(
+            lambda m: m["type"] == "SetOrientationMessage" and m["name"] == "/drone" and np.allclose(m["wxyz"], (w, x, y, z))
+        )

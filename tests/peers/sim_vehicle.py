@@ -16,7 +16,6 @@ from slingdrone_server.errors import CommandRejected
 from slingdrone_server.sim.loop import SimWorld
 
 
-
 @dataclass(slots=True)
 class SimVehicleLog:
     """What the vehicle did with what the peer handed it, at sim time."""

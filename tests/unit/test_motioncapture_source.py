@@ -110,17 +110,29 @@ class CountingSystem:
 
 async def test_a_busy_loop_gets_only_the_newest_frame_and_the_rest_are_counted() -> None:
     system = CountingSystem()
-    source = MotioncaptureSource(system)
+    numbers: list[int] = []
+    arrived = asyncio.Event()
+
+    def on_frame(frame: MocapFrame) -> None:
+        numbers.append(frame.frame_number)
+        arrived.set()
+
+    source = MotioncaptureSource(system, on_frame=on_frame)
     source.start()
     try:
-        (first,) = await asyncio.wait_for(take(source.frames(), 1), TIMEOUT_S)
-        system.wait_produced(first.frame_number + 6)  # blocks the loop: the slot is overwritten
-        (after,) = await asyncio.wait_for(take(source.frames(), 1), TIMEOUT_S)
+        await asyncio.wait_for(arrived.wait(), TIMEOUT_S)
+        system.wait_produced(numbers[-1] + 7)  # blocks the loop: the hand-over slot is overwritten
+        target = system.produced
+        while numbers[-1] < target:
+            arrived.clear()
+            await asyncio.wait_for(arrived.wait(), TIMEOUT_S)
     finally:
         await source.close()
-    assert after.frame_number >= first.frame_number + 6
+    gaps = [b - a for a, b in zip(numbers, numbers[1:])]
+    assert max(gaps) >= 6  # one hand-over after the busy spell carried the newest frame only
     stats = source.stats
-    assert stats.queue_overflow >= 5 and stats.datagrams == stats.frames + stats.dropped
+    assert stats.queue_overflow == sum(g - 1 for g in gaps)  # each overwritten frame is counted
+    assert stats.frames == numbers[-1] and stats.datagrams == stats.frames + stats.dropped
 
 
 async def test_open_from_config_with_the_mock_type_and_close_stops_the_thread() -> None:
