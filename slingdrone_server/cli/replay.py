@@ -1,4 +1,9 @@
-"""`slingdrone replay FILE`: a recording through the daemon, headless (or with --viewer)."""
+"""`slingdrone replay FILE`: a recording through the daemon, headless (or with --viewer).
+
+Our MCAP recordings replay with the config they were recorded with (``--config`` replaces it;
+``--hover/--drone/--hand/--mocap`` override single keys). Foreign captures use ``--config`` or
+the defaults. Prints a one-line JSON brief; ``--summary`` writes the whole summary.
+"""
 
 from __future__ import annotations
 

@@ -21,8 +21,8 @@ from .ballistics_aim import aim_displacement, reachable_range_m
 from .ballistics_closed import QuadraticFlight, quadratic_flight
 from .ballistics_dash import dashed_segments, resample_arc_length
 from .ballistics_ode import drag_per_m, integrate, paper_rhs, quadratic_rhs
-from .ballistics_path import Path, check_scene, clear_of, finish, finite_vec3, inside, sampled_trajectory
-from .geometry import Box, Sphere, Vec3, norm
+from .ballistics_path import Path, check_scene, clear_of, finish, finite_vec3, sampled_trajectory, within
+from .geometry import Box, Sphere, Vec3
 from .trajectory_types import EndKind, Trajectory
 
 __all__ = [
@@ -42,7 +42,7 @@ def v0_from_displacement(displacement_m: Vec3, gain_k: float) -> Vec3:
     d = finite_vec3("displacement_m", displacement_m)
     if not (isinstance(gain_k, (int, float)) and math.isfinite(gain_k) and gain_k > 0.0):
         raise ValueError(f"gain_k must be a finite number > 0, got {gain_k!r}")
-    if norm(d) == 0.0:
+    if d == (0.0, 0.0, 0.0):
         raise ValueError("displacement_m is zero: a pull with no direction throws nowhere")
     return (0.0 - gain_k * d[0], 0.0 - gain_k * d[1], 0.0 - gain_k * d[2])  # 0.0 − …: no −0.0
 
@@ -78,15 +78,17 @@ def _quadratic_to_floor(
     """
     flight = quadratic_flight(start_m, v0_mps, drag_per_m(cfg), cfg.gravity_mps2)
     t_floor, n = flight.descent_time_s(0.0), cfg.sample_points
-    rows = flight.sample(n, t_floor) if t_floor <= cfg.max_flight_time_s else None
-    if rows is None:
+    sampled = flight.sample(n, t_floor) if t_floor <= cfg.max_flight_time_s else None
+    if sampled is None:
         return None
-    rows[2, n - 1] = 0.0  # on the floor to rounding: say so exactly
-    traj = sampled_trajectory("quadratic", start_m, v0_mps, rows[:3], rows[3], EndKind.FLOOR, t_floor,
+    points, times = sampled
+    points[n - 1, 2] = 0.0  # on the floor to rounding: say so exactly
+    traj = sampled_trajectory("quadratic", start_m, v0_mps, points, times, EndKind.FLOOR, t_floor,
                               flight.apex_m(), None)
-    (x0, y0, _), (x1, y1, _), apex = start_m, traj.end_m, traj.apex_m
-    if not (inside(arena, traj.end_m) and inside(arena, apex)):
+    (x0, y0, _), end, apex = start_m, traj.end_m, traj.apex_m
+    if not (within(arena.min_m, arena.max_m, end) and within(arena.min_m, arena.max_m, apex)):
         return None
+    x1, y1, _ = end
     if objects and not clear_of(objects, (min(x0, x1), min(y0, y1), 0.0), (max(x0, x1), max(y0, y1), apex[2])):
         return None
     return traj

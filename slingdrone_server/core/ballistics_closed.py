@@ -10,35 +10,18 @@ for the tiny drag of the paper's 10 kg virtual ball (c ≈ 2.5e-4 /m) and down t
 nothing overflows for long falls. c = 0 (vacuum) has its own exact branch, g = 0 turns z
 into a drag-only axis like x and y.
 
-For the 30 Hz hot path (:meth:`QuadraticFlight.sample`, 60 uniform samples) numpy's per-call
-overhead dominates, so height is written around the (possibly virtual) apex t_a, z_a:
-z = z_a − log1p(q²)/(2c), q = tan(k(t_a − t)) before it (−ln cos) and sinh(k(t − t_a)) after
-(ln cosh); a throw already falling at u·vt (u < 1) is the tail of one from an apex at
-t_a = −atanh(u)/k. Every axis is then offset + scale·log1p(row): about eight numpy calls in
-all. :meth:`QuadraticFlight.positions` keeps the general form (any times, any drag).
+The 30 Hz hot path (n uniform samples down to the floor) is :mod:`.ballistics_floor`; it
+shares :func:`rise` and :func:`fall_time_s` with this module.
 """
 
 from __future__ import annotations
 
-import functools
 import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from .geometry import Vec3
-
-_MAX_FALL_RATIO = 0.9  # sample() handles throws falling at < 0.9·vt (virtual apex well conditioned)
-_MAX_SINH_ARG = 300.0  # sinh² overflows past ≈ 355
-
-
-@functools.lru_cache(maxsize=16)
-def _unit_grid(n: int) -> np.ndarray:
-    """0 … 1 in n steps (read-only, shared by every call)."""
-    grid = np.linspace(0.0, 1.0, n)
-    grid.flags.writeable = False
-    return grid
-
 
 @dataclass(frozen=True, slots=True)
 class QuadraticFlight:
@@ -127,61 +110,15 @@ class QuadraticFlight:
             out[2] = np.where(t <= t_up, rise, out[2])
         return out.T
 
-    def sample(self, n: int, t_end_s: float) -> np.ndarray | None:
-        """Rows x, y, z, t (4, n) at n uniform times over [0, t_end]: the 30 Hz hot path.
-
-        None where its form does not hold (no drag, no gravity, t_end ≤ 0, falling at ≥ 0.9·vt,
-        sinh² overflow): :meth:`positions` then copes.
-        """
-        c, g, t_end = self.drag_per_m, self.gravity_mps2, t_end_s
-        if c == 0.0 or g == 0.0 or not t_end > 0.0:
-            return None
-        (x0, y0, z0), (vx, vy, _) = self.start_m, self.v0_mps
-        k = math.sqrt(g * c)
-        t_a, z_a = self.t_up_s, self.z_fall_m
-        if t_a == 0.0:  # falling from the start: the tail of a throw from a virtual apex
-            u = self.fall_speed_mps * math.sqrt(c / g)
-            if u >= _MAX_FALL_RATIO:
-                return None
-            t_a, z_a = -math.atanh(u) / k, z0 - math.log1p(-u * u) / (2.0 * c)
-        if k * (t_end - t_a) > _MAX_SINH_ARG:
-            return None
-        coef = np.array((c * abs(vx) * t_end, c * abs(vy) * t_end, k * t_end, t_end,
-                         math.copysign(1.0 / c, vx), math.copysign(1.0 / c, vy), -0.5 / c,
-                         x0, y0, z_a)).reshape(10, 1)
-        rows = _unit_grid(n) * coef[:4]
-        q, m = rows[2], min(n, max(0, math.ceil(t_a / t_end * (n - 1))))  # q[:m]: before t_a
-        q -= k * t_a
-        if m:
-            np.tan(q[:m], out=q[:m])
-        if m < n:
-            np.sinh(q[m:], out=q[m:])
-        np.square(q, out=q)
-        xyz = rows[:3]
-        np.log1p(xyz, out=xyz)
-        xyz *= coef[4:7]
-        xyz += coef[7:]
-        q[0] = z0  # exact at the start (the virtual apex rounds)
-        return rows
-
-    def apex_m(self) -> Vec3:
-        """The highest point (the start when the throw does not rise); scalar math only."""
-        if self.t_up_s == 0.0:
-            return self.start_m
-        return (*self._xy_m(self.t_up_s), self.z_fall_m)
-
     def crossing_m(self, z_m: float) -> Vec3 | None:
         """Where the flight passes height ``z_m`` going down (None: never); scalar math only."""
         t_s = self.descent_time_s(z_m)
         if not math.isfinite(t_s):
             return None
-        return (*self._xy_m(t_s), z_m)
-
-    def _xy_m(self, t_s: float) -> tuple[float, float]:
         (x0, y0, _), (vx, vy, _) = self.start_m, self.v0_mps
         c = self.drag_per_m
         return (x0 + math.copysign(drag_distance_m(abs(vx) * t_s, c), vx),
-                y0 + math.copysign(drag_distance_m(abs(vy) * t_s, c), vy))
+                y0 + math.copysign(drag_distance_m(abs(vy) * t_s, c), vy), z_m)
 
     def descent_time_s(self, z_m: float) -> float:
         """When the flight passes height ``z_m`` going down; inf if it never does."""
@@ -199,18 +136,31 @@ class QuadraticFlight:
         return self.t_up_s + self._fall_time_s(height_m)
 
     def _fall_time_s(self, height_m: float) -> float:
-        """Solve cosh(s) + u·sinh(s) = e^(c·H) for s = kτ: an acosh, written without overflow.
+        return fall_time_s(height_m, self.fall_speed_mps / self.terminal_speed_mps, self.drag_per_m,
+                           self._rate_per_s)
 
-        s = c·H + ln((1 + r)/(1 + u)), r = √(u² − (1 − u²)·expm1(−2cH)); (r − u) is formed as
-        (r² − u²)/(r + u) so nothing cancels for small c·H either.
-        """
-        c, u = self.drag_per_m, self.fall_speed_mps / self.terminal_speed_mps
-        em = math.expm1(-2.0 * c * height_m)
-        r = math.sqrt(u * u - (1.0 - u * u) * em)
-        if r + u == 0.0:
-            return 0.0
-        s = c * height_m + math.log1p(-(1.0 - u * u) * em / ((r + u) * (1.0 + u)))
-        return s / self._rate_per_s
+
+def fall_time_s(height_m: float, fall_ratio: float, drag_per_m: float, rate_per_s: float) -> float:
+    """Time to fall ``height_m`` from a downward speed u·vt (c > 0, g > 0): solve
+    cosh(s) + u·sinh(s) = e^(c·H) for s = kτ, an acosh written without overflow.
+
+    s = c·H + ln((1 + r)/(1 + u)), r = √(u² − (1 − u²)·expm1(−2cH)); (r − u) is formed as
+    (r² − u²)/(r + u) so nothing cancels for small c·H either.
+    """
+    c, u = drag_per_m, fall_ratio
+    em = math.expm1(-2.0 * c * height_m)
+    r = math.sqrt(u * u - (1.0 - u * u) * em)
+    if r + u == 0.0:
+        return 0.0
+    s = c * height_m + math.log1p(-(1.0 - u * u) * em / ((r + u) * (1.0 + u)))
+    return s / rate_per_s
+
+
+def rise(w0_mps: float, drag_per_m: float, gravity_mps2: float) -> tuple[float, float]:
+    """(apex time, climb height) of a throw up at ``w0_mps`` > 0 (c > 0, g > 0)."""
+    c, g = drag_per_m, gravity_mps2
+    u = w0_mps / math.sqrt(g / c)
+    return math.atan(u) / math.sqrt(g * c), math.log1p(u * u) / (2 * c)
 
 
 def quadratic_flight(start_m: Vec3, v0_mps: Vec3, drag_per_m: float, gravity_mps2: float) -> QuadraticFlight:
@@ -222,8 +172,8 @@ def quadratic_flight(start_m: Vec3, v0_mps: Vec3, drag_per_m: float, gravity_mps
         if c == 0.0:
             t_up, z_fall = w0 / g, z0 + w0 * w0 / (2 * g)
         else:
-            u = w0 / math.sqrt(g / c)
-            t_up, z_fall = math.atan(u) / math.sqrt(g * c), z0 + math.log1p(u * u) / (2 * c)
+            t_up, climb_m = rise(w0, c, g)
+            z_fall = z0 + climb_m
     return QuadraticFlight(start_m, v0_mps, c, g, t_up, z_fall, fall_speed)
 
 

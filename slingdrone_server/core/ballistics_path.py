@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import functools
 import math
+import struct
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
@@ -28,6 +29,8 @@ from .trajectory_types import EndKind, Trajectory
 
 Positions = Callable[[np.ndarray], np.ndarray]
 Barrier = Callable[[np.ndarray], np.ndarray]  # positions (n, 3) -> (n,), ≤ 0 means "hit"
+
+_VEC3 = struct.Struct("=3d")  # one sample point, as numpy lays out a C-order (n, 3) float64 row
 
 MAX_FINE_SAMPLES = 4096  # caps the object search grid (a 20 m flight still gets 5 mm spacing)
 ROOT_XTOL_S = 1e-12
@@ -57,11 +60,11 @@ def finite_vec3(name: str, value: Sequence[float]) -> Vec3:
 def check_scene(start_m: Vec3, arena: Box, objects: Sequence[Sphere | Box]) -> None:
     """Reject a scene the end search cannot answer honestly."""
     lo, hi = finite_vec3("arena.min_m", arena.min_m), finite_vec3("arena.max_m", arena.max_m)
-    if any(a >= b for a, b in zip(lo, hi)):
+    if not (lo[0] < hi[0] and lo[1] < hi[1] and lo[2] < hi[2]):
         raise ValueError(f"arena {arena.name!r} is empty: min {lo} is not below max {hi}")
     if start_m[2] < 0.0:
         raise ValueError(f"start {start_m} is below the floor (z = 0)")
-    if not arena.contains(start_m):
+    if not within(lo, hi, start_m):
         raise ValueError(f"start {start_m} is outside the arena {lo}..{hi}")
     for obj in objects:
         if isinstance(obj, Sphere):
@@ -122,8 +125,8 @@ def _times(n: int, t_end_s: float, t_apex_s: float) -> np.ndarray:
     return out
 
 
-def inside(box: Box, p: Sequence[float]) -> bool:
-    lo, hi = box.min_m, box.max_m
+def within(lo: Sequence[float], hi: Sequence[float], p: Sequence[float]) -> bool:
+    """lo ≤ p ≤ hi on every axis (a point on a face is inside)."""
     return lo[0] <= p[0] <= hi[0] and lo[1] <= p[1] <= hi[1] and lo[2] <= p[2] <= hi[2]
 
 
@@ -200,7 +203,8 @@ def finish(
         points[n - 1, 2] = 0.0  # the closed form/event puts it there to rounding; say so exactly
     t_end, hit = t_max, None
     end_point, apex_point = points[n - 1 :].tolist()
-    if not (inside(arena, end_point) and inside(arena, apex_point)):
+    lo, hi = arena.min_m, arena.max_m
+    if not (within(lo, hi, end_point) and within(lo, hi, apex_point)):
         t_end, end = _arena_exit_s(path, arena, n, t_max, t_apex), EndKind.ARENA
     found = _object_hit(path, objects, points[:n], t_end) if objects else None
     if found is not None:
@@ -209,20 +213,19 @@ def finish(
         times = _times(n, t_end, min(t_apex, t_end))
         points = path.positions(times)
         apex_point = points[n].tolist()
-    return sampled_trajectory(model, start_m, v0_mps, points[:n].T, times[:n], end, float(t_end),
+    return sampled_trajectory(model, start_m, v0_mps, points[:n], times[:n], end, float(t_end),
                               tuple(apex_point), hit)  # type: ignore[arg-type]
 
 
 def sampled_trajectory(
-    model: str, start_m: Vec3, v0_mps: Vec3, xyz: np.ndarray, times_s: np.ndarray, end: EndKind,
+    model: str, start_m: Vec3, v0_mps: Vec3, points_m: np.ndarray, times_s: np.ndarray, end: EndKind,
     flight_time_s: float, apex_m: Vec3, hit: str | None,
 ) -> Trajectory:
-    """The :class:`Trajectory` of samples ``xyz`` (3, n) at ``times_s`` (n,): one ``tolist``
-    per array, then ``zip`` (the cheapest way to n tuples of Python floats)."""
-    xs, ys, zs = xyz.tolist()
-    points = tuple(zip(xs, ys, zs))
-    return Trajectory(
-        model=model, start_m=start_m, v0_mps=v0_mps, times_s=tuple(times_s.tolist()),
-        points_m=points, end=end, end_m=points[-1], flight_time_s=flight_time_s, apex_m=apex_m,
-        hit_object=hit,
-    )
+    """The :class:`Trajectory` of samples ``points_m`` (n, 3) at ``times_s`` (n,).
+
+    ``struct`` unpacks the n point tuples straight from the array's memory: the cheapest way
+    to n tuples of Python floats (no intermediate lists).
+    """
+    points = tuple(_VEC3.iter_unpack(np.ascontiguousarray(points_m)))
+    return Trajectory(model, start_m, v0_mps, tuple(times_s.tolist()), points, end, points[-1],
+                      flight_time_s, apex_m, hit)  # positional: measurably faster on the hot path

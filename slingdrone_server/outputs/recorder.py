@@ -37,17 +37,15 @@ from . import recorder_schema as rs
 log = logging.getLogger(__name__)
 
 CHUNK_BYTES = 4 << 20  # never reached between flushes at our data rates: one chunk per flush
-_JSON_TOPICS = (rs.TOPIC_TELEMETRY, rs.TOPIC_COMMAND, rs.TOPIC_REQUEST, rs.TOPIC_TICK,
-                rs.TOPIC_TRANSITION)
 
-# (topic, t_s, value): a RawDatagram-like tuple for datagrams, a dataclass for the rest
+# (topic, t_s, value): (sender, port, data) for datagrams, the record's dataclass otherwise
 _Pending = tuple[str, float, Any]
 
 
 @dataclass(slots=True)
 class RecorderStats:
     records: int = 0  # handed to the recorder
-    written: int = 0  # encoded and written to the file
+    written: int = 0  # encoded, written and flushed to the file
     flushes: int = 0
     bad_records: int = 0  # could not be encoded (logged, skipped)
     dropped: int = 0  # arrived after a write error or after stop()
@@ -130,7 +128,7 @@ class Recorder:
             rs.TOPIC_DATAGRAM, rs.DATAGRAM_ENCODING, 0,
             {"layout": "<dHB: f64 t_s, u16 port, u8 n; n B sender (UTF-8); UDP payload"},
         )
-        for topic in _JSON_TOPICS:
+        for topic in rs.JSON_TOPICS:
             schema_id = writer.register_schema(
                 f"slingdrone.{rs.JSON_TOPICS[topic].__name__}", "jsonschema", rs.topic_schema(topic))
             self._channels[topic] = writer.register_channel(topic, "json", schema_id)
@@ -163,6 +161,7 @@ class Recorder:
             batch, self._pending = self._pending, []
         writer = self._writer
         assert writer is not None
+        written = 0
         for topic, t_s, value in batch:
             try:
                 data = self._encode(topic, t_s, value)
@@ -173,8 +172,9 @@ class Recorder:
             ns = rs.log_time_ns(t_s)
             writer.add_message(self._channels[topic], ns, data, ns, self._sequence & 0xFFFFFFFF)
             self._sequence += 1
-            self.stats.written += 1
-        writer.flush()
+            written += 1
+        writer.flush()  # closes the chunk: from here on these records survive a kill -9
+        self.stats.written += written
         self.stats.flushes += 1
 
     @staticmethod

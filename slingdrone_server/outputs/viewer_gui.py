@@ -88,10 +88,16 @@ class GuiPanel:
         with gui.add_folder("Flight"):
             self._takeoff = gui.add_button("Take off")
             self._land = gui.add_button("Land")
-            self._reset = gui.add_button("Reset", disabled=True, hint="Leave ESTOP after checking the vehicle.")
+            self._reset = gui.add_button(
+                "Reset", disabled=True, hint="Leave ESTOP after checking the vehicle."
+            )
         with gui.add_folder("Options"):
-            self._placement = gui.add_checkbox("Placement mode", False, hint="Pulling moves the hover spot.")
-            self._ball = gui.add_checkbox("Ball mode", False, hint="The drone stays; a virtual ball flies.")
+            self._placement = gui.add_checkbox(
+                "Placement mode", False, hint="Pulling moves the hover spot."
+            )
+            self._ball = gui.add_checkbox(
+                "Ball mode", False, hint="The drone stays; a virtual ball flies."
+            )
         self._bind_buttons()
         self._placement.on_update(self._on_placement)
         self._ball.on_update(self._on_ball)

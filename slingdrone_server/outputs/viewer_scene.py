@@ -143,10 +143,16 @@ class SceneView:
             scene.add_cylinder("/ground_goal", radius=0.12, height=0.006, color=GROUND_GOAL_RGB)
         )
         self.ball = Node(scene.add_icosphere("/ball", radius=0.05, color=BALL_RGB))
-        self._leash = scene.add_line_segments("/leash", _HIDDEN_POINTS, LEASH_RGB, thickness=2.0, thickness_units="screen")
+        self._leash = scene.add_line_segments(
+            "/leash", _HIDDEN_POINTS, LEASH_RGB, thickness=2.0, thickness_units="screen"
+        )
         self.leash = Node(self._leash)
         self._trajectory = scene.add_line_segments(
-            "/trajectory", _HIDDEN_POINTS, TRAJECTORY_RGB, thickness=TRAJECTORY_THICKNESS_PX, thickness_units="screen"
+            "/trajectory",
+            _HIDDEN_POINTS,
+            TRAJECTORY_RGB,
+            thickness=TRAJECTORY_THICKNESS_PX,
+            thickness_units="screen",
         )
         self.trajectory = Node(self._trajectory, TRAJECTORY_RGB)
         self._trajectory_key: tuple[Trajectory, bool] | None = None
@@ -225,7 +231,9 @@ class SceneView:
             if node is None:
                 continue
             node.show(pose.position_m)
-            node.set_color(HELD_OBJECT_RGB if name == held else TARGET_OBJECT_RGB if name == target else OBJECT_RGB)
+            node.set_color(
+                HELD_OBJECT_RGB if name == held else TARGET_OBJECT_RGB if name == target else OBJECT_RGB
+            )
         if objects.keys() != self._objects.keys():  # some body left the mocap stream
             for name, node in self._objects.items():
                 if name not in objects:
@@ -237,9 +245,13 @@ class SceneView:
             return None
         # Paths use an index, not the mocap name: a body name may contain '/' or spaces.
         path = f"/objects/o{len(self._objects)}"
-        node = Node(self._scene.add_icosphere(path, radius=self._object_radius_m, color=OBJECT_RGB), OBJECT_RGB)
+        sphere = self._scene.add_icosphere(path, radius=self._object_radius_m, color=OBJECT_RGB)
+        node = Node(sphere, OBJECT_RGB)
         self._scene.add_label(
-            f"{path}/label", name, position=(0.0, 0.0, self._object_radius_m + 0.02), anchor="bottom-center"
+            f"{path}/label",
+            name,
+            position=(0.0, 0.0, self._object_radius_m + 0.02),
+            anchor="bottom-center",
         )
         self._objects[name] = node
         return node

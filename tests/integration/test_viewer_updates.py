@@ -172,7 +172,9 @@ async def test_the_object_the_trajectory_hits_is_highlighted_and_the_held_one_ma
 
         def colour_of(rgb: tuple[int, int, int]):
             return lambda m: (
-                m["type"] == "SceneNodeUpdateMessage" and m["name"] == sphere and tuple(m["updates"].get("color", ())) == rgb
+                m["type"] == "SceneNodeUpdateMessage"
+                and m["name"] == sphere
+                and tuple(m["updates"].get("color", ())) == rgb
             )
 
         for snapshot, rgb in (
@@ -203,5 +205,7 @@ async def test_the_drone_is_placed_and_oriented_by_its_pose() -> None:
         await client.wait_for(position_of("/drone", pose.position_m))
         x, y, z, w = pose.orientation
         await client.wait_for(
-            lambda m: m["type"] == "SetOrientationMessage" and m["name"] == "/drone" and np.allclose(m["wxyz"], (w, x, y, z))
+            lambda m: m["type"] == "SetOrientationMessage"
+            and m["name"] == "/drone"
+            and np.allclose(m["wxyz"], (w, x, y, z))
         )

@@ -77,7 +77,9 @@ class RecordingSink:
         self.arrived.set()
         return self._refusal
 
-    async def wait_for(self, predicate: Callable[[OperatorRequest], bool], timeout_s: float = 60.0) -> OperatorRequest:
+    async def wait_for(
+        self, predicate: Callable[[OperatorRequest], bool], timeout_s: float = 60.0
+    ) -> OperatorRequest:
         async def poll() -> OperatorRequest:
             while True:
                 for request, _ in self.requests:
