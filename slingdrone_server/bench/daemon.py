@@ -24,6 +24,7 @@ late by the shadow's own time, which a real daemon never spends: it is subtracte
 from __future__ import annotations
 
 import asyncio
+import contextlib
 import json
 import math
 import sys
@@ -258,7 +259,8 @@ def _latency_figures(rig: _Rig, client: dict[str, Any]) -> dict[str, Any]:
 
 
 def run(quick: bool) -> dict[str, Any]:
-    return asyncio.run(_measure(aims=1 if quick else 2))
+    with contextlib.redirect_stdout(sys.stderr):  # viser's banner would spoil `bench --json`
+        return asyncio.run(_measure(aims=1 if quick else 2))
 
 
 def describe(result: dict[str, Any]) -> list[str]:

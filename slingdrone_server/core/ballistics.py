@@ -20,6 +20,7 @@ from ..config import BallisticsConfig
 from .ballistics_aim import aim_displacement, reachable_range_m
 from .ballistics_closed import QuadraticFlight, quadratic_flight
 from .ballistics_dash import dashed_segments, resample_arc_length
+from .ballistics_floor import floor_samples
 from .ballistics_ode import drag_per_m, integrate, paper_rhs, quadratic_rhs
 from .ballistics_path import Path, check_scene, clear_of, finish, finite_vec3, sampled_trajectory, within
 from .geometry import Box, Sphere, Vec3
@@ -76,17 +77,14 @@ def _quadratic_to_floor(
     its apex and landing point in the arena stays in it, and inside the box spanned by start,
     apex and landing point, which no object may reach into.
     """
-    flight = quadratic_flight(start_m, v0_mps, drag_per_m(cfg), cfg.gravity_mps2)
-    t_floor, n = flight.descent_time_s(0.0), cfg.sample_points
-    sampled = flight.sample(n, t_floor) if t_floor <= cfg.max_flight_time_s else None
+    sampled = floor_samples(start_m, v0_mps, drag_per_m(cfg), cfg.gravity_mps2, cfg.sample_points,
+                            cfg.max_flight_time_s)
     if sampled is None:
         return None
-    points, times = sampled
-    points[n - 1, 2] = 0.0  # on the floor to rounding: say so exactly
-    traj = sampled_trajectory("quadratic", start_m, v0_mps, points, times, EndKind.FLOOR, t_floor,
-                              flight.apex_m(), None)
-    (x0, y0, _), end, apex = start_m, traj.end_m, traj.apex_m
-    if not (within(arena.min_m, arena.max_m, end) and within(arena.min_m, arena.max_m, apex)):
+    points, times, t_floor, apex = sampled
+    traj = sampled_trajectory("quadratic", start_m, v0_mps, points, times, EndKind.FLOOR, t_floor, apex, None)
+    (x0, y0, _), end, lo, hi = start_m, traj.end_m, arena.min_m, arena.max_m
+    if not (within(lo, hi, end) and within(lo, hi, apex)):
         return None
     x1, y1, _ = end
     if objects and not clear_of(objects, (min(x0, x1), min(y0, y1), 0.0), (max(x0, x1), max(y0, y1), apex[2])):

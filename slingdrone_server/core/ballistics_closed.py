@@ -11,7 +11,7 @@ nothing overflows for long falls. c = 0 (vacuum) has its own exact branch, g = 0
 into a drag-only axis like x and y.
 
 The 30 Hz hot path (n uniform samples down to the floor) is :mod:`.ballistics_floor`; it
-shares :func:`rise` and :func:`fall_time_s` with this module.
+shares :func:`climb` and :func:`fall_time_s` with this module.
 """
 
 from __future__ import annotations
@@ -133,11 +133,8 @@ class QuadraticFlight:
         if c == 0.0:
             w = self.fall_speed_mps
             return self.t_up_s + 2 * height_m / (w + math.sqrt(w * w + 2 * g * height_m))
-        return self.t_up_s + self._fall_time_s(height_m)
-
-    def _fall_time_s(self, height_m: float) -> float:
-        return fall_time_s(height_m, self.fall_speed_mps / self.terminal_speed_mps, self.drag_per_m,
-                           self._rate_per_s)
+        u = self.fall_speed_mps / self.terminal_speed_mps
+        return self.t_up_s + fall_time_s(height_m, u, c, self._rate_per_s)
 
 
 def fall_time_s(height_m: float, fall_ratio: float, drag_per_m: float, rate_per_s: float) -> float:
@@ -156,7 +153,7 @@ def fall_time_s(height_m: float, fall_ratio: float, drag_per_m: float, rate_per_
     return s / rate_per_s
 
 
-def rise(w0_mps: float, drag_per_m: float, gravity_mps2: float) -> tuple[float, float]:
+def climb(w0_mps: float, drag_per_m: float, gravity_mps2: float) -> tuple[float, float]:
     """(apex time, climb height) of a throw up at ``w0_mps`` > 0 (c > 0, g > 0)."""
     c, g = drag_per_m, gravity_mps2
     u = w0_mps / math.sqrt(g / c)
@@ -172,7 +169,7 @@ def quadratic_flight(start_m: Vec3, v0_mps: Vec3, drag_per_m: float, gravity_mps
         if c == 0.0:
             t_up, z_fall = w0 / g, z0 + w0 * w0 / (2 * g)
         else:
-            t_up, climb_m = rise(w0, c, g)
+            t_up, climb_m = climb(w0, c, g)
             z_fall = z0 + climb_m
     return QuadraticFlight(start_m, v0_mps, c, g, t_up, z_fall, fall_speed)
 
