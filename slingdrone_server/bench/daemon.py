@@ -187,13 +187,16 @@ class _Rig:
 async def _measure(aims: int) -> dict[str, Any]:
     config = replace(replace(SlingDroneConfig(), "sim.scenario", "grab"), "viewer.port", 0)
     rig = _Rig(config, aims)
-    await rig.start()
+    child: asyncio.subprocess.Process | None = None
     try:
+        await rig.start()
         child = await asyncio.create_subprocess_exec(
             sys.executable, "-m", "slingdrone_server.bench.viewer_client", rig.viewer.url, _NODE,
             stdin=asyncio.subprocess.PIPE, stdout=asyncio.subprocess.PIPE)
         assert child.stdout is not None
-        await asyncio.wait_for(child.stdout.readline(), 60.0)  # "ready": connected, scene replayed
+        ready = await asyncio.wait_for(child.stdout.readline(), 60.0)  # connected, scene replayed
+        if ready.strip() != b"ready":
+            raise RuntimeError(f"the viewer client did not connect to {rig.viewer.url}")
         assert rig.master is not None
         wall0_s = time.monotonic()
         await rig.master.run(MAX_SIM_S, rig.stop)
@@ -202,7 +205,11 @@ async def _measure(aims: int) -> dict[str, Any]:
         out, _ = await asyncio.wait_for(child.communicate(b""), 60.0)  # EOF: report
         client = json.loads(out.decode().strip().splitlines()[-1])
     finally:
+        if child is not None and child.returncode is None:
+            child.kill()  # only on a failure: the client exits by itself on EOF
+            await child.wait()
         await rig.close()
+    assert rig.master is not None
     return {**_tick_figures(rig.daemon.ticks), **_latency_figures(rig, client),
             "sim_time_s": round(rig.master.stats.sim_t_s, 2), "wall_time_s": round(wall_s, 2),
             "aims": aims, "viewer_frames": client["frames"], "viewer_bytes": client["bytes"]}

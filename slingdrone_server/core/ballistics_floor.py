@@ -10,7 +10,7 @@ around the (possibly virtual) apex t_a, z_a:
 which is −ln cos and ln cosh exactly, precise for tiny drag as log1p keeps small terms. A
 throw already falling at u·vt (u < 1) is the tail of one from an apex at t_a = −atanh(u)/k,
 z_a = z0 − log1p(−u²)/(2c). Every axis is then offset + scale·log1p(row), so two small
-matrix products carry all per-throw constants: seven numpy calls for the whole sample.
+matrix products carry all per-throw constants: six numpy calls for the whole sample.
 """
 
 from __future__ import annotations
@@ -72,7 +72,7 @@ def floor_samples(
         math.copysign(inv_c, vx), 0.0, 0.0, 0.0, math.copysign(inv_c, vy), 0.0, 0.0, 0.0,
         -0.5 * inv_c, x0, y0, z_a,  # (4, 3): the scale of each log1p row, then the offsets
     ))
-    rows = coef[:10].reshape(5, 2) @ _unit_and_one(n)
+    rows = np.dot(coef[:10].reshape(5, 2), _unit_and_one(n))  # np.dot: less overhead than @
     q, m = rows[2], min(n, max(0, math.ceil(t_a / t_floor * (n - 1))))  # q[:m]: before t_a
     if m:
         before = q[:m]  # one view for in and out: numpy skips its overlap check
@@ -83,7 +83,7 @@ def floor_samples(
     np.square(q, out=q)
     logs = rows[:3]
     np.log1p(logs, out=logs)
-    points = rows[:4].T @ coef[10:].reshape(4, 3)
+    points = np.dot(rows[:4].T, coef[10:].reshape(4, 3))
     points[0, 2] = z0  # exact at the start (the virtual apex rounds) ...
     points[n - 1, 2] = 0.0  # ... and on the floor
     return points, rows[4], t_floor, apex

@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import functools
 import math
-import struct
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
@@ -25,12 +24,10 @@ from scipy.optimize import brentq
 
 from ..config import BallisticsConfig
 from .geometry import Box, Sphere, Vec3
-from .trajectory_types import EndKind, Trajectory
+from .trajectory_types import EndKind, Samples, Trajectory
 
 Positions = Callable[[np.ndarray], np.ndarray]
 Barrier = Callable[[np.ndarray], np.ndarray]  # positions (n, 3) -> (n,), ≤ 0 means "hit"
-
-_VEC3 = struct.Struct("=3d")  # one sample point, as numpy lays out a C-order (n, 3) float64 row
 
 MAX_FINE_SAMPLES = 4096  # caps the object search grid (a 20 m flight still gets 5 mm spacing)
 ROOT_XTOL_S = 1e-12
@@ -221,11 +218,8 @@ def sampled_trajectory(
     model: str, start_m: Vec3, v0_mps: Vec3, points_m: np.ndarray, times_s: np.ndarray, end: EndKind,
     flight_time_s: float, apex_m: Vec3, hit: str | None,
 ) -> Trajectory:
-    """The :class:`Trajectory` of samples ``points_m`` (n, 3) at ``times_s`` (n,).
-
-    ``struct`` unpacks the n point tuples straight from the array's memory: the cheapest way
-    to n tuples of Python floats (no intermediate lists).
-    """
-    points = tuple(_VEC3.iter_unpack(np.ascontiguousarray(points_m)))
-    return Trajectory(model, start_m, v0_mps, tuple(times_s.tolist()), points, end, points[-1],
-                      flight_time_s, apex_m, hit)  # positional: measurably faster on the hot path
+    """The :class:`Trajectory` of samples ``points_m`` (n, 3) at ``times_s`` (n,), kept as arrays."""
+    points = Samples(points_m)
+    end_m: Vec3 = tuple(points_m[-1].tolist())  # type: ignore[assignment]
+    return Trajectory(model, start_m, v0_mps, Samples(times_s), points, end,  # type: ignore[arg-type]
+                      end_m, flight_time_s, apex_m, hit)  # positional: measurably faster on the hot path

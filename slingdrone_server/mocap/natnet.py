@@ -16,6 +16,7 @@ from __future__ import annotations
 import enum
 import socket
 import struct
+from collections.abc import Iterator
 from dataclasses import dataclass
 
 from ..core.geometry import IDENTITY_QUAT, Pose, Quat, Vec3
@@ -91,6 +92,14 @@ class Cursor:
         self.pos += layout.size
         return values
 
+    def take_many(self, layout: struct.Struct, n: int) -> Iterator[tuple]:
+        """``n`` back-to-back items of one layout, bounds-checked once (one C loop, not n calls)."""
+        start, size = self.pos, layout.size * n
+        if not 0 <= size <= self.end - start:
+            raise MalformedDatagram(f"natnet: need {n} x {layout.size} B at {start}, have {self.remaining}")
+        self.pos = start + size
+        return layout.iter_unpack(memoryview(self.buf)[start : self.pos])
+
     def skip(self, n_bytes: int) -> None:
         if not 0 <= n_bytes <= self.remaining:
             raise MalformedDatagram(f"natnet: cannot skip {n_bytes} B at {self.pos}")
@@ -124,8 +133,9 @@ class Cursor:
         return self.pos + size
 
     def expect_at(self, end: int | None, what: str) -> None:
+        """The ``what`` section had to end at ``end`` (its size field); None: it had no size."""
         if end is not None and self.pos != end:
-            raise MalformedDatagram(f"natnet: {what} ends at {self.pos}, its size says {end}")
+            raise MalformedDatagram(f"natnet: {what} section ends at {self.pos}, its size says {end}")
 
 
 def cstr_bytes(text: str) -> bytes:

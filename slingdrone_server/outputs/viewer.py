@@ -118,6 +118,10 @@ class ViewerOutput:
         self._gui.update(snapshot)
         if self._gizmo is not None and not self._dragging:
             self._gizmo.show(_gizmo_home(snapshot))
+        if self._server is not None:
+            # One tick = one message window: send now instead of waiting out viser's 1/60 s
+            # window (measured: mocap → browser p50 drops from ~11 ms to ~2 ms).
+            self._server.flush()
         self.publish_count += 1
 
     async def stop(self) -> None:

@@ -13,7 +13,7 @@ from __future__ import annotations
 import asyncio
 import contextlib
 import math
-from collections.abc import AsyncIterator, Callable, Sequence
+from collections.abc import AsyncIterator, Awaitable, Callable, Sequence
 from dataclasses import dataclass, field
 from typing import TypeVar
 
@@ -26,14 +26,7 @@ from slingdrone_server.core.flightplan import evaluate
 from slingdrone_server.core.geometry import Vec3, norm, sub
 from slingdrone_server.core.snapshot import Mode, Snapshot, Transition
 from slingdrone_server.core.vehicle import (
-    DroneCommand,
-    EmergencyStop,
-    ExternalPose,
-    FlyTrajectory,
-    Grip,
-    HoverAt,
-    Land,
-    TakeOff,
+    DroneCommand, EmergencyStop, ExternalPose, FlyTrajectory, Grip, HoverAt, Land, TakeOff,
 )
 from slingdrone_server.daemon import Daemon
 from slingdrone_server.daemon_sim import SimMaster
@@ -52,12 +45,10 @@ FLIGHT_MODES = ("SLINGSHOT", "RELEASED", "PROJECTILE", "SEARCH", "RETURN", "DELI
 # rare, but a loaded machine jitters the wall-clock stamps the release detector differentiates
 NO_FLIGHT = (("SLINGSHOT", "HOVER"), ("SLINGSHOT", "RELEASED", "HOVER"))
 SETPOINT, POSE = "SET_POSITION_TARGET_LOCAL_NED", "VISION_POSITION_ESTIMATE"
-MOVING_MASK = 2048  # position + velocity + acceleration + yaw
-HOLD_MASK = 2552  # position + yaw
+MOVING_MASK, HOLD_MASK = 2048, 2552  # type_mask: position + velocity + accel + yaw; position + yaw
 ON_PLAN_M = 2e-3  # time_boot_ms is rounded to 1 ms: ≤ 0.5 ms × 1 m/s, plus float32
 ARM, SET_MODE, TAKEOFF_CMD = mav2.MAV_CMD_COMPONENT_ARM_DISARM, mav2.MAV_CMD_DO_SET_MODE, mav2.MAV_CMD_NAV_TAKEOFF
-FORCE_DISARM = 21196
-COPTER_GUIDED = 4
+FORCE_DISARM, COPTER_GUIDED = 21196, 4  # ARM_DISARM param2 "even in flight"; ArduCopter's GUIDED
 
 
 @dataclass(frozen=True, slots=True)
@@ -82,7 +73,6 @@ class ModeWatch:
         self._ticked = asyncio.Event()
 
     async def start(self) -> None: ...
-
     async def stop(self) -> None: ...
 
     def publish(self, snapshot: Snapshot, transitions: Sequence[Transition]) -> None:
@@ -93,7 +83,8 @@ class ModeWatch:
         self._last = snapshot
         self._ticked.set()
 
-    async def _until(self, found: Callable[[], T | None]) -> T:
+    async def until(self, found: Callable[[], T | None]) -> T:
+        """Re-check after every tick until ``found()`` gives something (waits for it)."""
         async with asyncio.timeout(WAIT_S):
             while (hit := found()) is None:
                 self._ticked.clear()
@@ -102,12 +93,12 @@ class ModeWatch:
 
     async def reach(self, mode: Mode, since: int = 0) -> Mark:
         """The first transition into ``mode`` from mark index ``since`` on (waits for it)."""
-        return await self._until(
+        return await self.until(
             lambda: next((m for m in self.marks[since:] if m.transition.to_mode is mode), None))
 
     async def tick_at(self, t_s: float) -> Snapshot:
         """The first snapshot ticked at ``t_s`` (the daemon's clock) or later (waits for it)."""
-        return await self._until(lambda: self._last if self._last and self._last.t_s >= t_s else None)
+        return await self.until(lambda: self._last if self._last and self._last.t_s >= t_s else None)
 
     def modes(self) -> list[str]:
         return [m.transition.to_mode.value for m in self.marks]
@@ -139,7 +130,9 @@ class HwStack:
 
 def grab_config() -> SlingDroneConfig:
     cfg = SlingDroneConfig()
-    for key, value in {"sim.scenario": "grab", "sim.seed": SEED, "mocap.port": 0, "drone.link": "mavlink"}.items():
+    settings = {"sim.scenario": "grab", "sim.seed": SEED, "mocap.port": 0, "drone.link": "mavlink",
+                "drone.link_timeout_s": 2.5}  # configs/mavlink.toml's: one lost 1 Hz HEARTBEAT tolerated
+    for key, value in settings.items():
         cfg = replace(cfg, key, value)
     return cfg
 
@@ -182,6 +175,10 @@ async def hw_stack() -> AsyncIterator[HwStack]:
             await master.daemon.stop()
         await link.close()
         await peer.close()
+
+
+async def within(waiting: Awaitable[T]) -> T:
+    return await asyncio.wait_for(waiting, WAIT_S)
 
 
 def _forward(master: SimMaster | None, t_s: float, sender: str, data: bytes) -> None:
@@ -269,10 +266,6 @@ def assert_one_grab_cycle(modes: Sequence[str]) -> None:
         rest = rest[len(aborted):]
 
 
-def motions_sent(stack: HwStack) -> list[HoverAt | FlyTrajectory]:
-    return [cmd for _, cmd in stack.sent if isinstance(cmd, (HoverAt, FlyTrajectory))]
-
-
 # ----- the scenario -----
 
 async def test_grab_scenario_flies_through_pymavlink_and_the_mavlink_peer() -> None:
@@ -280,95 +273,109 @@ async def test_grab_scenario_flies_through_pymavlink_and_the_mavlink_peer() -> N
         deliver = await stack.watch.reach(Mode.DELIVER)
         taken = await stack.watch.reach(Mode.HOVER, since=stack.watch.marks.index(deliver))
         await stack.halt()
-        await stack.peer.wait_until(lambda: len(stack.peer.messages(POSE)) >= stack.link.stats.poses_sent)
-    peer, watch, sim, cfg = stack.peer, stack.watch, stack.sim, stack.sim.config
-    sim_s = stack.master.stats.sim_t_s
+        await within(stack.peer.wait_until(lambda: len(stack.peer.messages(POSE)) >= stack.link.stats.poses_sent))
+    assert_one_grab_cycle(stack.watch.modes())
+    n_poses = assert_poses_at_the_mocap_rate(stack)
+    assert_guided_arm_takeoff(stack)
+    counts = assert_setpoints_follow_the_plans(stack)
+    assert_grip_and_delivery(stack, deliver, taken)
+    peer = stack.peer
+    print(f"\nmavlink scenario: {stack.master.stats.sim_t_s:.1f} s sim; received {len(peer.received)} messages: "
+          f"{n_poses} {POSE}, {sum(counts)} {SETPOINT} (per motion {counts}), "
+          f"{len(commands_long(peer.received))} COMMAND_LONG, {len(peer.messages('HEARTBEAT'))} HEARTBEAT")
 
-    # mocap → VISION_POSITION_ESTIMATE, one per frame, at the mocap rate counted in sim time
-    poses = peer.messages(POSE)
+
+def assert_poses_at_the_mocap_rate(stack: HwStack) -> int:
+    """Mocap → VISION_POSITION_ESTIMATE, one per forwarded frame, counted against sim time."""
+    poses = stack.peer.messages(POSE)
     stamps_s = [m.fields["usec"] / 1e6 for m in poses]
     superseded = stack.daemon.sender.stats.poses_superseded  # a burst of frames: only the newest goes
     assert len(poses) == stack.link.stats.poses_sent == stack.daemon.stats.mocap_frames - superseded
     assert stamps_s == sorted(set(stamps_s))
-    assert len(poses) / sim_s == pytest.approx(cfg.mocap.rate_hz, rel=0.05)
+    assert len(poses) / stack.master.stats.sim_t_s == pytest.approx(stack.sim.config.mocap.rate_hz, rel=0.05)
+    return len(poses)
 
-    # the whole cycle in order; the take-off as GUIDED, arm, NAV_TAKEOFF (ACKed and executed)
-    assert_one_grab_cycle(watch.modes())
-    set_mode, arm, takeoff = commands_long(peer.received)[:3]
+
+def assert_guided_arm_takeoff(stack: HwStack) -> None:
+    """ArduPilot take-off: GUIDED, arm, NAV_TAKEOFF by the climb — ACKed and executed by the sim."""
+    set_mode, arm, takeoff = commands_long(stack.peer.received)[:3]
     assert (set_mode.fields["command"], set_mode.fields["param2"]) == (SET_MODE, COPTER_GUIDED)
     assert (arm.fields["command"], arm.fields["param1"]) == (ARM, 1)
     assert takeoff.fields["command"] == TAKEOFF_CMD
-    assert takeoff.fields["param7"] == pytest.approx(cfg.slingshot.hover_m[2], abs=0.02)
-    assert len(peer.commands(TAKEOFF_CMD)) == 1 and stack.link.flight_mode == "GUIDED"
+    assert takeoff.fields["param7"] == pytest.approx(stack.sim.config.slingshot.hover_m[2], abs=0.02)
+    assert len(stack.peer.commands(TAKEOFF_CMD)) == 1 and stack.link.flight_mode == "GUIDED"
     assert [cmd for _, cmd in stack.vehicle.log.applied if isinstance(cmd, TakeOff)]
 
-    # every SET_POSITION_TARGET_LOCAL_NED is a sample of what the daemon sent, in order;
-    # the projectile, search square and return are each streamed along their plan
-    motions = motions_sent(stack)
-    setpoints = peer.messages(SETPOINT)
+
+def assert_setpoints_follow_the_plans(stack: HwStack) -> list[int]:
+    """Every SET_POSITION_TARGET_LOCAL_NED samples what the daemon sent; the return ends at p_des."""
+    motions = [cmd for _, cmd in stack.sent if isinstance(cmd, (HoverAt, FlyTrajectory))]
+    setpoints = stack.peer.messages(SETPOINT)
     streamed = attribute_setpoints(setpoints, motions)
-    counts = [len(s) for s in streamed]
-    assert sum(counts) == len(setpoints) == stack.link.stats.setpoints_sent
-    flights = [(cmd, s) for cmd, s in zip(motions, streamed, strict=True) if isinstance(cmd, FlyTrajectory)]
-    assert len(flights) == 3 and all(s for _, s in flights)
-    projectile, _search, back = flights
-    for cmd, samples in (projectile, back):  # flown, not just begun: the core gave each its duration
-        assert span_s(samples) > 0.5 * cmd.plan.duration_s
+    assert sum(map(len, streamed)) == len(setpoints) == stack.link.stats.setpoints_sent
     assert all(m.fields["target_system"] == 1 and m.fields["coordinate_frame"] == mav2.MAV_FRAME_LOCAL_NED
                for m in setpoints)
-
-    # the return: commanded on entering RETURN, from where the drone was, ending at p_des
-    ret = next(m for m in watch.marks if m.transition.to_mode is Mode.RETURN)
-    p_des = cfg.slingshot.hover_m
-    assert evaluate(back[0].plan, back[0].plan.duration_s)[0] == pytest.approx(p_des, abs=1e-4)
+    flights = [(cmd, s) for cmd, s in zip(motions, streamed, strict=True) if isinstance(cmd, FlyTrajectory)]
+    assert len(flights) == 3 and all(s for _, s in flights)  # projectile, search square, return
+    (projectile, flown), _search, (back, returned) = flights
+    for cmd, samples in ((projectile, flown), (back, returned)):  # the core gave each its duration
+        assert span_s(samples) > 0.5 * cmd.plan.duration_s
+    ret = next(m for m in stack.watch.marks if m.transition.to_mode is Mode.RETURN)
+    p_des = stack.sim.config.slingshot.hover_m
+    assert evaluate(back.plan, back.plan.duration_s)[0] == pytest.approx(p_des, abs=1e-4)
     assert ret.snapshot.drone is not None
-    assert back[0].plan.start_m == pytest.approx(ret.snapshot.drone.position_m, abs=1e-4)
+    assert back.plan.start_m == pytest.approx(ret.snapshot.drone.position_m, abs=1e-4)  # from where it was
     assert world(ned_of(setpoints[-1])) == pytest.approx(p_des, abs=1e-5)  # delivered: held at p_des
+    return [len(s) for s in streamed]
 
-    # the gripper: one DO_GRIPPER grab entering SEARCH, released after the object was taken
-    grips = peer.commands(mav2.MAV_CMD_DO_GRIPPER)
-    actions = [int(m.fields["param2"]) for m in grips]
-    assert actions[:2] == [mav2.GRIPPER_ACTION_GRAB, mav2.GRIPPER_ACTION_RELEASE]
-    search = next(m for m in watch.marks if m.transition.to_mode is Mode.SEARCH)
+
+def assert_grip_and_delivery(stack: HwStack, deliver: Mark, taken: Mark) -> None:
+    """DO_GRIPPER grab entering SEARCH, release once taken; the sim's truth: delivered at p_des."""
+    grips = stack.peer.commands(mav2.MAV_CMD_DO_GRIPPER)
+    assert [int(m.fields["param2"]) for m in grips][:2] == [mav2.GRIPPER_ACTION_GRAB, mav2.GRIPPER_ACTION_RELEASE]
+    search = next(m for m in stack.watch.marks if m.transition.to_mode is Mode.SEARCH)
     assert grips[0] in stack.after(search) and grips[1] in stack.after(taken)
     assert [cmd for _, cmd in stack.vehicle.log.applied if isinstance(cmd, Grip)][0] == Grip(closed=True)
-
-    # outcome, from the sim's truth: back at p_des holding the object it was thrown at
-    attempt = sim.user.attempts[-1]
+    attempt = stack.sim.user.attempts[-1]
     assert attempt.target is not None and deliver.holding == attempt.target
-    assert norm(sub(deliver.drone_m, p_des)) < NEAR_M
+    assert norm(sub(deliver.drone_m, stack.sim.config.slingshot.hover_m)) < NEAR_M
     assert attempt.outcome == "success" and taken.transition.reason.startswith("deliver: object taken")
     assert stack.vehicle.log.rejected == []
-    print(f"\nmavlink scenario: {sim_s:.1f} s sim; received {len(peer.received)} messages: "
-          f"{len(poses)} {POSE}, {len(setpoints)} {SETPOINT} (per motion {counts}), "
-          f"{len(commands_long(peer.received))} COMMAND_LONG, {len(peer.messages('HEARTBEAT'))} HEARTBEAT")
 
 
 # ----- faults -----
 
-async def test_silent_peer_holds_then_lands_by_the_stale_telemetry_rule() -> None:
+async def test_silent_peer_holds_then_tries_nav_land_until_the_link_is_lost() -> None:
     async with hw_stack() as stack:
         watch, peer = stack.watch, stack.peer
         fly = await watch.reach(Mode.PROJECTILE)
-        await peer.wait_until(lambda: [m for m in stack.after(fly, SETPOINT) if m.fields["type_mask"] == MOVING_MASK])
-        stack.peer.silent = True  # a dead radio: no HEARTBEAT, no telemetry, nothing executed
+        await within(peer.wait_until(
+            lambda: [m for m in stack.after(fly, SETPOINT) if m.fields["type_mask"] == MOVING_MASK]))
+        peer.silent = True  # a dead radio: no HEARTBEAT, no telemetry, nothing executed or ACKed
         hold = await watch.reach(Mode.HOVER, since=watch.marks.index(fly))
         land = await watch.reach(Mode.LANDING, since=watch.marks.index(hold))
+        await watch.until(lambda: stack.daemon.stats.link_lost or None)
+        lost_s = stack.master.now()  # the daemon's clock, at or after the loss
+        await watch.tick_at(lost_s + 0.5)
     limit_s = stack.sim.config.safety.telemetry_stale_s
     assert hold.transition.reason.startswith("telemetry stale") and hold.transition.reason.endswith("holding")
     assert land.transition.reason.startswith("telemetry stale") and "landing" in land.transition.reason
     assert hold.previous is not None and hold.previous.health.telemetry_age_s <= limit_s
-    assert stack.daemon.stats.link_lost
-    # hold: position-only setpoints at where mocap last saw the drone, sent while the link was up
+    # hold: position-only setpoints at where mocap last saw the drone
     assert hold.snapshot.drone is not None
-    holds = stack.after(hold, SETPOINT)
+    nav_land = peer.commands(mav2.MAV_CMD_NAV_LAND)
+    assert nav_land and nav_land[0] in stack.after(land)
+    holds = [m for m in stack.after(hold, SETPOINT) if m.t_s < nav_land[0].t_s]
     assert holds and all(m.fields["type_mask"] == HOLD_MASK for m in holds)
     assert all(world(ned_of(m)) == pytest.approx(hold.snapshot.drone.position_m, abs=1e-5) for m in holds)
-    # land: the core commanded it, but HEARTBEAT had been missing for link_timeout_s by then:
-    # the link refuses every command, stops streaming; only its own GCS HEARTBEAT goes on
-    assert not any(isinstance(cmd, Land) for _, cmd in stack.sent) and stack.daemon.sender.stats.failed > 0
-    assert not stack.peer.commands(mav2.MAV_CMD_NAV_LAND)
-    assert {m.type for m in stack.after(land)} <= {"HEARTBEAT"}
+    # land: NAV_LAND while the link still counted as up (stale telemetry 4 × 0.5 s comes before
+    # 2.5 s without HEARTBEAT), resent unanswered until LinkLost ended it: Land never went through
+    assert [m.fields["confirmation"] for m in nav_land] == list(range(len(nav_land)))
+    assert [m for m in stack.after(hold, SETPOINT) if m.t_s > nav_land[0].t_s] == []
+    assert stack.daemon.stats.link_lost and stack.daemon.sender.stats.failed > 0
+    assert not any(isinstance(cmd, Land) for _, cmd in stack.sent)
+    # lost: not one mocap frame stamped after the loss was forwarded
+    assert [m for m in peer.messages(POSE) if m.fields["usec"] / 1e6 > lost_s] == []
 
 
 async def test_mocap_blackout_holds_then_lands_with_nav_land() -> None:
@@ -378,7 +385,7 @@ async def test_mocap_blackout_holds_then_lands_with_nav_land() -> None:
         stack.master.mocap_paused = True
         hold = await watch.reach(Mode.HOVER, since=watch.marks.index(fly))
         land = await watch.reach(Mode.LANDING, since=watch.marks.index(hold))
-        nav_land = await stack.peer.wait_until(lambda: stack.peer.commands(mav2.MAV_CMD_NAV_LAND))
+        nav_land = await within(stack.peer.wait_until(lambda: stack.peer.commands(mav2.MAV_CMD_NAV_LAND)))
     assert hold.transition.reason.startswith("mocap stale") and hold.transition.reason.endswith("holding")
     assert land.transition.reason.startswith("mocap stale") and "landing" in land.transition.reason
     # hold = position setpoints at the last mocap position, then NAV_LAND, then no setpoints
@@ -399,8 +406,8 @@ async def test_seventy_degree_roll_is_a_force_disarm_with_no_setpoint_after() ->
         await watch.reach(Mode.HOVER)
         stack.peer.roll_override_deg = 70.0
         estop = await watch.reach(Mode.ESTOP)
-        disarms = await stack.peer.wait_until(
-            lambda: [m for m in stack.peer.messages("COMMAND_LONG") if is_force_disarm(m)])
+        disarms = await within(stack.peer.wait_until(
+            lambda: [m for m in stack.peer.messages("COMMAND_LONG") if is_force_disarm(m)]))
         await watch.tick_at(estop.transition.t_s + 1.0)  # 30 more ticks: nothing else may fly it
     assert estop.transition.from_mode is Mode.HOVER
     assert estop.transition.reason.startswith(f"e-stop: telemetry tilt {math.radians(70.0):.2f} rad")
