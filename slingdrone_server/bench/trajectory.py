@@ -5,7 +5,9 @@ Both sides build the same 60-sample :class:`Trajectory` to the floor for every p
 The baseline is ``reference_quadratic`` (RK45, rtol = atol = 1e-6, floor event), timed in the
 same run, interleaved with the fast path chunk by chunk so load changes hit both alike.
 Reported: best (and median) time per trajectory, their ratio, and the largest landing
-difference. ``landing_*`` repeats the race for the landing point alone (no 60 samples).
+difference. Both keep their samples as arrays (:class:`Samples`), so ``read_*`` races again
+with every sample then read as Python tuples (what the feed does; the first read builds
+them). ``landing_*`` repeats the race for the landing point alone (no 60 samples).
 """
 
 from __future__ import annotations
@@ -24,6 +26,7 @@ from ..core.ballistics import (
 )
 from ..core.ballistics_ode import integrate, quadratic_rhs
 from ..core.geometry import Vec3
+from ..core.trajectory_types import Trajectory
 
 Pull = tuple[float, float, float]
 
@@ -80,11 +83,19 @@ def run(quick: bool) -> dict[str, Any]:
     pulls = _grid(quick)
     c, g = drag_per_m(cfg), cfg.gravity_mps2
 
-    def fast(pull: Pull) -> Vec3:
-        return predict(start, pull, cfg, gain_k, OPEN_ARENA).end_m
+    def fast(pull: Pull) -> Trajectory:
+        return predict(start, pull, cfg, gain_k, OPEN_ARENA)
 
-    def slow(pull: Pull) -> Vec3:
-        return reference_quadratic(start, pull, cfg, gain_k).end_m
+    def slow(pull: Pull) -> Trajectory:
+        return reference_quadratic(start, pull, cfg, gain_k)
+
+    def fast_read(pull: Pull) -> tuple[float, Vec3]:
+        traj = fast(pull)
+        return traj.times_s[-1], traj.points_m[-1]
+
+    def slow_read(pull: Pull) -> tuple[float, Vec3]:
+        traj = slow(pull)
+        return traj.times_s[-1], traj.points_m[-1]
 
     def fast_landing(pull: Pull) -> Vec3 | None:
         return quadratic_flight(start, v0_from_displacement(pull, gain_k), c, g).crossing_m(0.0)
@@ -93,13 +104,14 @@ def run(quick: bool) -> dict[str, Any]:
         flight = integrate(quadratic_rhs(cfg), start, v0_from_displacement(pull, gain_k), cfg.max_flight_time_s)
         return flight.positions([flight.floor_time_s])[0]
 
-    error_m = max(math.dist(fast(p), slow(p)) for p in pulls)
+    error_m = max(math.dist(fast(p).end_m, slow(p).end_m) for p in pulls)
     repeats = 3 if quick else 9
     result: dict[str, Any] = {**_race(fast, slow, pulls, repeats),
                               "max_landing_error_m": error_m, "trajectories": len(pulls),
                               "sample_points": cfg.sample_points, "repeats": repeats}
-    landing = _race(fast_landing, slow_landing, pulls, repeats)
-    result.update({f"landing_{key}": value for key, value in landing.items()})
+    for prefix, pair in (("read", (fast_read, slow_read)), ("landing", (fast_landing, slow_landing))):
+        race = _race(*pair, pulls, repeats)
+        result.update({f"{prefix}_{key}": value for key, value in race.items()})
     return result
 
 
@@ -108,6 +120,8 @@ def describe(result: dict[str, Any]) -> list[str]:
         f"{result['trajectories']} pulls, {result['sample_points']}-sample trajectories to the floor:",
         f"closed form {result['fast_us']:.1f} us vs solve_ivp RK45 {result['reference_us']:.0f} us "
         f"per trajectory: {result['speedup']:.1f}x (medians: {result['speedup_median']:.1f}x)",
+        f"and reading every sample as tuples: {result['read_fast_us']:.1f} us vs "
+        f"{result['read_reference_us']:.0f} us: {result['read_speedup']:.1f}x",
         f"landing point only: {result['landing_fast_us']:.1f} us vs {result['landing_reference_us']:.0f} us: "
         f"{result['landing_speedup']:.1f}x",
         f"max landing difference {1000 * result['max_landing_error_m']:.3f} mm",

@@ -16,7 +16,9 @@ same frame number) and out-of-order samples (older timestamp or older frame numb
 from __future__ import annotations
 
 import math
+from bisect import bisect_right
 from collections import deque
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 from .geometry import Pose, Vec3
@@ -40,29 +42,33 @@ class TrackerStats:
         return self.nonfinite + self.duplicate + self.out_of_order
 
 
-@dataclass(frozen=True, slots=True)
-class _Sample:
-    t_s: float
-    position_m: Vec3
+def least_squares_velocity(times_s: Sequence[float], positions_m: Sequence[Vec3]) -> Vec3:
+    """Slope of position against time, per axis (needs ≥ 2 distinct timestamps).
 
-
-def least_squares_velocity(samples: list[_Sample]) -> Vec3:
-    """Slope of position against time, per axis (needs ≥ 2 distinct timestamps)."""
-    n = len(samples)
-    t_mean = sum(s.t_s for s in samples) / n
-    dts = [s.t_s - t_mean for s in samples]
-    denom = sum(dt * dt for dt in dts)
+    Centred on the mean time (no cancellation at large t), and summed left to right in this
+    order: the same bits as every earlier replay, so recordings keep replaying identically.
+    """
+    n = len(times_s)
+    t_mean = sum(times_s) / n
+    dts = [t - t_mean for t in times_s]
+    denom = sum([dt * dt for dt in dts])
     if denom <= 0.0:
         return ZERO_VEC
-    out = []
-    for axis in range(3):
-        mean = sum(s.position_m[axis] for s in samples) / n
-        out.append(sum(dt * (s.position_m[axis] - mean) for dt, s in zip(dts, samples)) / denom)
-    return (out[0], out[1], out[2])
+    xs, ys, zs = zip(*positions_m)
+    return (_slope(dts, xs, denom), _slope(dts, ys, denom), _slope(dts, zs, denom))
+
+
+def _slope(dts: list[float], values: Sequence[float], denom: float) -> float:
+    mean = sum(values) / len(values)
+    return sum([dt * (v - mean) for dt, v in zip(dts, values)]) / denom
 
 
 class BodyTracker:
-    """One rigid body's filtered state; feed it every mocap sample of that body."""
+    """One rigid body's filtered state; feed it every mocap sample of that body.
+
+    The velocity is fitted when first asked for after a sample, not on every sample: only the
+    drone's is ever read, and the objects and the hand need just their latest pose.
+    """
 
     def __init__(
         self, window_s: float = 0.05, max_gap_s: float = 0.25, rate_window_s: float = 1.0
@@ -71,13 +77,12 @@ class BodyTracker:
         self.max_gap_s = max_gap_s  # a longer gap restarts the velocity estimate
         self.rate_window_s = rate_window_s
         self.stats = TrackerStats()
-        self._window: deque[_Sample] = deque()
-        self._times: deque[float] = deque()
+        self._window: deque[tuple[float, Vec3]] = deque()  # (t_s, position_m), oldest first
+        self._times: deque[float] = deque()  # strictly increasing: accepted samples only
         self._pose: Pose | None = None
         self._last_t_s = -math.inf
         self._last_frame: int | None = None
-        self._velocity_mps: Vec3 = ZERO_VEC
-        self._velocity_valid = False
+        self._velocity: tuple[Vec3, bool] | None = (ZERO_VEC, False)  # None: fit on demand
 
     def update(self, t_s: float, pose: Pose, frame_number: int | None = None) -> bool:
         """Take one sample; False (and counted) when it was rejected."""
@@ -89,12 +94,13 @@ class BodyTracker:
         if t_s - self._last_t_s > self.max_gap_s:
             self._window.clear()
         self._last_t_s = t_s
-        self._last_frame = frame_number if frame_number is not None else self._last_frame
+        if frame_number is not None:
+            self._last_frame = frame_number
         self._pose = pose
-        self._window.append(_Sample(t_s, pose.position_m))
+        self._window.append((t_s, pose.position_m))
         self._times.append(t_s)
         self._trim()
-        self._velocity_mps, self._velocity_valid = self._estimate()
+        self._velocity = None
         self.stats.accepted += 1
         return True
 
@@ -116,19 +122,27 @@ class BodyTracker:
 
     def _trim(self) -> None:
         # Keep one sample older than the window: the 2-sample fallback after dropped frames.
-        while len(self._window) > 2 and self._window[1].t_s < self._last_t_s - self.window_s:
-            self._window.popleft()
-        while self._times and self._times[0] < self._last_t_s - self.rate_window_s:
-            self._times.popleft()
+        window, start_s = self._window, self._last_t_s - self.window_s
+        while len(window) > 2 and window[1][0] < start_s:
+            window.popleft()
+        times, rate_start_s = self._times, self._last_t_s - self.rate_window_s
+        while times and times[0] < rate_start_s:
+            times.popleft()
 
     def _estimate(self) -> tuple[Vec3, bool]:
         start = self._last_t_s - self.window_s
-        recent = [s for s in self._window if s.t_s >= start]
+        recent = [s for s in self._window if s[0] >= start]
         if len(recent) < 2:
             recent = list(self._window)[-2:]
         if len(recent) < 2:
             return ZERO_VEC, False
-        return least_squares_velocity(recent), True
+        times_s, positions_m = zip(*recent)
+        return least_squares_velocity(times_s, positions_m), True
+
+    def _fitted(self) -> tuple[Vec3, bool]:
+        if self._velocity is None:
+            self._velocity = self._estimate()
+        return self._velocity
 
     @property
     def pose(self) -> Pose | None:
@@ -142,11 +156,11 @@ class BodyTracker:
     @property
     def velocity_mps(self) -> Vec3:
         """Filtered velocity; (0, 0, 0) until two samples within ``max_gap_s`` arrived."""
-        return self._velocity_mps
+        return self._fitted()[0]
 
     @property
     def velocity_valid(self) -> bool:
-        return self._velocity_valid
+        return self._fitted()[1]
 
     def age_s(self, now_t_s: float) -> float:
         """How old the newest sample is at ``now_t_s`` (inf before the first, never < 0)."""
@@ -154,12 +168,13 @@ class BodyTracker:
 
     def rate_hz(self, now_t_s: float) -> float:
         """Samples per second over the last ``rate_window_s``; decays to 0 when they stop."""
-        lo = now_t_s - self.rate_window_s
-        times = [t for t in self._times if lo < t <= now_t_s]
-        if len(times) < 2:
+        times = self._times
+        first = bisect_right(times, now_t_s - self.rate_window_s)  # the first t > lo
+        count = bisect_right(times, now_t_s) - first  # those with t <= now_t_s
+        if count < 2:
             return 0.0
-        span_s = now_t_s - times[0]
-        return (len(times) - 1) / span_s if span_s > 0.0 else 0.0
+        span_s = now_t_s - times[first]
+        return (count - 1) / span_s if span_s > 0.0 else 0.0
 
 
 class Fusion:

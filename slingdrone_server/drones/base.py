@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import importlib
 from collections.abc import AsyncIterator
-from typing import Protocol
+from typing import Any, Protocol
 
 from ..core.vehicle import DroneCommand, Telemetry
 from ..errors import ConfigError
@@ -35,6 +35,20 @@ LINKS: dict[str, str] = {
     "crazyflie": "slingdrone_server.drones.crazyflie:make_link",
     "mavlink": "slingdrone_server.drones.mavlink:make_link",
 }
+
+
+def link_settings(config: Any, specific: dict[str, Any], overrides: dict[str, Any]) -> tuple[str, dict[str, Any]]:
+    """(uri, keyword settings) for a backend: the common ``[drone]`` keys, the backend's own,
+    then any overrides (tests, `--uri`) — so every factory reads the config the same way."""
+    drone = config.drone
+    settings: dict[str, Any] = {
+        "telemetry_rate_hz": drone.telemetry_rate_hz,
+        "link_timeout_s": drone.link_timeout_s,
+        "connect_timeout_s": drone.connect_timeout_s,
+        **specific,
+        **overrides,
+    }
+    return settings.pop("uri", drone.uri), settings
 
 
 def make_link(kind: str, config: object, **kwargs: object) -> DroneLink:

@@ -41,6 +41,7 @@ from ..core.vehicle import (
     Telemetry,
 )
 from ..errors import CommandRejected, ConfigError, LinkError, LinkLost
+from .base import link_settings
 from .crazyflie_convert import (
     ATTITUDE_BLOCK,
     ATTITUDE_VARS,
@@ -420,13 +421,6 @@ def _settle_started(fut: asyncio.Future[None], ok: bool) -> None:
 def make_link(config: Any, **overrides: Any) -> CrazyflieLink:
     """Registry factory ``"crazyflie"``: settings from ``config.drone``, any of them overridable."""
     drone = config.drone
-    settings: dict[str, Any] = {
-        "telemetry_rate_hz": drone.telemetry_rate_hz,
-        "link_timeout_s": drone.link_timeout_s,
-        "connect_timeout_s": drone.connect_timeout_s,
-        "max_speed_mps": drone.max_speed_mps,
-        "grip_param": drone.grip_param,
-    }
-    settings.update(overrides)
-    uri = settings.pop("uri", drone.uri)
+    specific = {"max_speed_mps": drone.max_speed_mps, "grip_param": drone.grip_param}
+    uri, settings = link_settings(config, specific, overrides)
     return CrazyflieLink(uri, **settings)

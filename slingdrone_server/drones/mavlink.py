@@ -49,6 +49,7 @@ from ..core.vehicle import (
 )
 from ..errors import CommandRejected, ConfigError, LinkError, LinkLost
 from . import mavlink_setpoints as sp
+from .base import link_settings
 from . import mavlink_wire as wire
 from .mavlink_commands import CommandChannel
 from .mavlink_stream import SetpointStream
@@ -406,13 +407,6 @@ class MavlinkLink:
 def make_link(config: Any, **overrides: Any) -> MavlinkLink:
     """Registry factory ``"mavlink"``: settings from ``config.drone``, any of them overridable."""
     drone = config.drone
-    settings: dict[str, Any] = {
-        "telemetry_rate_hz": drone.telemetry_rate_hz,
-        "link_timeout_s": drone.link_timeout_s,
-        "connect_timeout_s": drone.connect_timeout_s,
-        "pose_message": drone.mavlink_pose_message,
-        "setpoint_rate_hz": drone.mavlink_setpoint_rate_hz,
-    }
-    settings.update(overrides)
-    uri = settings.pop("uri", drone.uri)
+    specific = {"pose_message": drone.mavlink_pose_message, "setpoint_rate_hz": drone.mavlink_setpoint_rate_hz}
+    uri, settings = link_settings(config, specific, overrides)
     return MavlinkLink(uri, **settings)

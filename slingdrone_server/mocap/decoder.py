@@ -14,7 +14,7 @@ from ..errors import MalformedDatagram
 from . import vicon
 from .base import MocapFrame, ReceiverStats
 from .natnet import MessageId, ServerInfo, Version, decode_model_def, decode_server_info, split_message
-from .natnet_frame import decode_frame, world_bodies
+from .natnet_frame import decode_rigid_bodies, world_poses
 
 MocapKind = Literal["vicon", "natnet"]
 MAX_UDP_PAYLOAD = 65507
@@ -113,9 +113,8 @@ class MocapDecoder:
             return MocapFrame(t_s, frame_number, bodies)
         message_id, payload = split_message(data)
         if message_id == MessageId.FRAMEOFDATA:
-            frame = decode_frame(payload, self.natnet_version)
-            bodies = world_bodies(frame, self._names, self.natnet_up_axis)
-            return MocapFrame(t_s, frame.frame_number, bodies)
+            frame_number, rows = decode_rigid_bodies(payload, self.natnet_version)
+            return MocapFrame(t_s, frame_number, world_poses(rows, self._names, self.natnet_up_axis))
         if message_id == MessageId.SERVERINFO:
             info = decode_server_info(payload)
             if not (3, 0) <= info.layout_version < (5, 0):

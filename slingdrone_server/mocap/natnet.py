@@ -119,16 +119,18 @@ class Cursor:
     def count(self, what: str, min_item_bytes: int) -> int:
         """An i32 count, refused if negative or if the items cannot fit in what is left."""
         (n,) = self.take(I32)
-        if n < 0 or n * min_item_bytes > self.remaining:
+        if n < 0 or n * min_item_bytes > self.end - self.pos:
             raise MalformedDatagram(f"natnet: {what} count {n} impossible with {self.remaining} B left")
         return n
 
     def section(self, version: Version) -> int | None:
         """The byte size after a count (NatNet >= 4.1) as an absolute end offset, else None."""
-        if not has_section_sizes(version):
-            return None
+        return self.section_end() if has_section_sizes(version) else None
+
+    def section_end(self) -> int:
+        """An i32 byte size (the caller knows one is there) as an absolute end offset."""
         (size,) = self.take(I32)
-        if not 0 <= size <= self.remaining:
+        if not 0 <= size <= self.end - self.pos:
             raise MalformedDatagram(f"natnet: section size {size} with {self.remaining} B left")
         return self.pos + size
 

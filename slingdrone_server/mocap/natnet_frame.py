@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import math
 import struct
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterable, Iterator, Mapping
 from dataclasses import dataclass
 from typing import TypeVar
 
@@ -45,6 +45,7 @@ TRACKING_VALID = 0x01  # rigid body params bit 0
 QUAT_NORM_TOLERANCE = 1e-3
 
 _T = TypeVar("_T")
+RawRigidBody = tuple  # (id, x, y, z, qx, qy, qz, qw, mean error, params): one _RIGID_BODY row
 
 
 @dataclass(frozen=True, slots=True)
@@ -117,70 +118,123 @@ class FrameOfData:
 
 def decode_frame(payload: bytes, version: Version) -> FrameOfData:
     """Decode a FRAMEOFDATA payload (the message without its 4-byte header)."""
-    if version < (3, 0):
-        raise MalformedDatagram(f"natnet: NatNet {version} frames are not supported (need >= 3.0)")
-    cur = Cursor(payload)
-    (frame_number,) = cur.take(I32)
-    marker_sets = _section(cur, version, "marker set", 5, _read_marker_set)
-    unlabeled = _section(cur, version, "unlabeled marker", VEC3.size, lambda c: c.take(VEC3))
-    bodies = _section(cur, version, "rigid body", _RIGID_BODY.size, _read_rigid_body)
-    skeletons = _section(cur, version, "skeleton", 8, _read_skeleton)
-    if has_section_sizes(version):  # assets are not used: skipped by their size
-        _, assets_size = cur.take(_ASSETS)
-        cur.skip(assets_size)
-    labeled = _section(cur, version, "labeled marker", _LABELED_MARKER.size, _read_labeled_marker)
-    plates = _section(cur, version, "force plate", 8, _read_analog)
-    devices = _section(cur, version, "device", 8, _read_analog)
-    timecode, subframe, timestamp_s, mid, received, transmit = cur.take(_SUFFIX)
-    precision = cur.take(_PRECISION) if has_section_sizes(version) else (0, 0)
-    params, end_tag = cur.take(_TAIL)
-    if cur.remaining:
-        raise MalformedDatagram(f"natnet: {cur.remaining} B left after the end of a frame")
+    (number, sets, unlabeled, rows, skeletons, labeled, plates, devices, suffix, precision,
+     (params, end_tag)) = _walk(payload, version, keep=True)  # fmt: skip
     return FrameOfData(
-        frame_number, marker_sets, unlabeled, bodies, skeletons, labeled, plates, devices,
-        timecode, subframe, timestamp_s, mid, received, transmit, precision, params, end_tag,
+        number, sets, unlabeled, tuple(map(_rigid_body, rows)), skeletons, labeled, plates, devices,
+        *suffix, precision, params, end_tag,
     )  # fmt: skip
 
 
+def decode_rigid_bodies(payload: bytes, version: Version) -> tuple[int, tuple[RawRigidBody, ...]]:
+    """What a receiver needs: the frame number and the rigid bodies as raw rows.
+
+    Every other section is checked exactly as :func:`decode_frame` checks it (so the same bytes
+    are malformed), then stepped over: building marker objects nobody reads would cost more
+    than all the rest of the decode.
+    """
+    parts = _walk(payload, version, keep=False)
+    return parts[0], parts[3]
+
+
+def _walk(payload: bytes, version: Version, keep: bool) -> tuple:
+    """Every section in wire order, checked; ``keep=False`` leaves all but the bodies empty."""
+    if version < (3, 0):
+        raise MalformedDatagram(f"natnet: NatNet {version} frames are not supported (need >= 3.0)")
+    sized = has_section_sizes(version)
+    cur = Cursor(payload)
+    (frame_number,) = cur.take(I32)
+    marker_sets = _section(cur, sized, "marker set", 5, _marker_sets, keep)
+    unlabeled = _section(cur, sized, "unlabeled marker", VEC3.size, _points, keep)
+    rows = _section(cur, sized, "rigid body", _RIGID_BODY.size, _rigid_body_rows, keep)
+    skeletons = _section(cur, sized, "skeleton", 8, _skeletons, keep)
+    if sized:  # assets are not used: skipped by their size
+        _, assets_size = cur.take(_ASSETS)
+        cur.skip(assets_size)
+    labeled = _section(cur, sized, "labeled marker", _LABELED_MARKER.size, _labeled_markers, keep)
+    plates = _section(cur, sized, "force plate", 8, _analog, keep)
+    devices = _section(cur, sized, "device", 8, _analog, keep)
+    suffix = cur.take(_SUFFIX)
+    precision = cur.take(_PRECISION) if sized else (0, 0)
+    tail = cur.take(_TAIL)
+    if cur.remaining:
+        raise MalformedDatagram(f"natnet: {cur.remaining} B left after the end of a frame")
+    return (frame_number, marker_sets, unlabeled, rows, skeletons, labeled, plates, devices,
+            suffix, precision, tail)  # fmt: skip
+
+
 def _section(
-    cur: Cursor, version: Version, what: str, min_bytes: int, read: Callable[[Cursor], _T]
-) -> tuple[_T, ...]:
+    cur: Cursor, sized: bool, what: str, min_bytes: int,
+    read: Callable[[Cursor, int, bool], tuple[_T, ...]], keep: bool,
+) -> tuple[_T, ...]:  # fmt: skip
+    """A count, its byte size (NatNet >= 4.1, checked against what the items took), the items."""
     n = cur.count(what, min_bytes)
-    end = cur.section(version)
-    items = tuple(read(cur) for _ in range(n))
-    cur.expect_at(end, f"{what} section")
+    end = cur.section_end() if sized else None
+    items = read(cur, n, keep) if n else ()
+    if end is not None:
+        cur.expect_at(end, what)
     return items
 
 
-def _read_marker_set(cur: Cursor) -> MarkerSet:
-    name = cur.cstr()
-    n = cur.count("marker", VEC3.size)
-    return MarkerSet(name, tuple(cur.take(VEC3) for _ in range(n)))
+def _rows(cur: Cursor, layout: struct.Struct, n: int, keep: bool) -> Iterator[tuple]:
+    """``n`` items of ``layout``: unpacked, or (``keep=False``) only stepped over."""
+    if keep:
+        return cur.take_many(layout, n)
+    cur.skip(n * layout.size)  # cannot fail where take_many would not: the count was checked
+    return iter(())
 
 
-def _read_rigid_body(cur: Cursor) -> RigidBody:
-    rb_id, x, y, z, qx, qy, qz, qw, error, params = cur.take(_RIGID_BODY)
+def _marker_sets(cur: Cursor, n: int, keep: bool) -> tuple[MarkerSet, ...]:
+    sets = []
+    for _ in range(n):
+        name = cur.cstr()
+        markers = _points(cur, cur.count("marker", VEC3.size), keep)
+        if keep:
+            sets.append(MarkerSet(name, markers))
+    return tuple(sets)
+
+
+def _points(cur: Cursor, n: int, keep: bool) -> tuple[Vec3, ...]:
+    return tuple(_rows(cur, VEC3, n, keep))
+
+
+def _rigid_body_rows(cur: Cursor, n: int, _keep: bool) -> tuple[RawRigidBody, ...]:
+    return tuple(cur.take_many(_RIGID_BODY, n))  # always kept: the one section everyone reads
+
+
+def _rigid_body(row: RawRigidBody) -> RigidBody:
+    rb_id, x, y, z, qx, qy, qz, qw, error, params = row
     return RigidBody(rb_id, (x, y, z), (qx, qy, qz, qw), error, params)
 
 
-def _read_skeleton(cur: Cursor) -> Skeleton:
-    (skeleton_id,) = cur.take(I32)
-    n = cur.count("skeleton bone", _RIGID_BODY.size)
-    return Skeleton(skeleton_id, tuple(_read_rigid_body(cur) for _ in range(n)))
+def _skeletons(cur: Cursor, n: int, keep: bool) -> tuple[Skeleton, ...]:
+    skeletons = []
+    for _ in range(n):
+        (skeleton_id,) = cur.take(I32)
+        bones = _rows(cur, _RIGID_BODY, cur.count("skeleton bone", _RIGID_BODY.size), keep)
+        if keep:
+            skeletons.append(Skeleton(skeleton_id, tuple(map(_rigid_body, bones))))
+    return tuple(skeletons)
 
 
-def _read_labeled_marker(cur: Cursor) -> LabeledMarker:
-    marker, x, y, z, size, params, residual = cur.take(_LABELED_MARKER)
-    return LabeledMarker(marker >> 16, marker & 0xFFFF, (x, y, z), size, params, residual)
+def _labeled_markers(cur: Cursor, n: int, keep: bool) -> tuple[LabeledMarker, ...]:
+    return tuple(
+        LabeledMarker(marker >> 16, marker & 0xFFFF, (x, y, z), size, params, residual)
+        for marker, x, y, z, size, params, residual in _rows(cur, _LABELED_MARKER, n, keep)
+    )
 
 
-def _read_analog(cur: Cursor) -> AnalogData:
-    (device_id,) = cur.take(I32)
-    channels = []
-    for _ in range(cur.count("analog channel", 4)):
-        n = cur.count("analog sample", _F32.size)
-        channels.append(tuple(cur.take(_F32)[0] for _ in range(n)))
-    return AnalogData(device_id, tuple(channels))
+def _analog(cur: Cursor, n: int, keep: bool) -> tuple[AnalogData, ...]:
+    out = []
+    for _ in range(n):
+        (device_id,) = cur.take(I32)
+        channels = []
+        for _ in range(cur.count("analog channel", 4)):
+            samples = _rows(cur, _F32, cur.count("analog sample", _F32.size), keep)
+            channels.append(tuple(v for (v,) in samples))
+        if keep:
+            out.append(AnalogData(device_id, tuple(channels)))
+    return tuple(out)
 
 
 def encode_frame(frame: FrameOfData, version: Version) -> bytes:
@@ -236,22 +290,33 @@ def _write_analog(a: AnalogData) -> bytes:
 
 
 def world_bodies(frame: FrameOfData, names: Mapping[int, str], up_axis: str = "y") -> dict[str, Pose]:
-    """Tracking-valid rigid bodies as {name: world pose}; an id without a name is keyed by its
-    decimal id. A valid body with a non-finite pose or a quaternion that is not unit length
+    """Tracking-valid rigid bodies of ``frame`` as {name: world pose}: see :func:`world_poses`."""
+    return world_poses(map(_raw_rigid_body, frame.rigid_bodies), names, up_axis)
+
+
+def _raw_rigid_body(rb: RigidBody) -> RawRigidBody:
+    return (rb.id, *rb.position_m, *rb.orientation, rb.mean_error_m, rb.params)
+
+
+def world_poses(rows: Iterable[RawRigidBody], names: Mapping[int, str], up_axis: str = "y") -> dict[str, Pose]:
+    """Tracking-valid rigid bodies (raw rows) as {name: world pose}; an id without a name is keyed
+    by its decimal id. A valid body with a non-finite pose or a quaternion that is not unit length
     (beyond float32 rounding) makes the frame malformed: it must never reach the core."""
     bodies: dict[str, Pose] = {}
     seen: set[int] = set()
-    for rb in frame.rigid_bodies:
-        if rb.id in seen:
-            raise MalformedDatagram(f"natnet: rigid body id {rb.id} appears twice in one frame")
-        seen.add(rb.id)
-        if not rb.tracking_valid:
+    isfinite = math.isfinite
+    for rb_id, x, y, z, qx, qy, qz, qw, _error, params in rows:
+        if rb_id in seen:
+            raise MalformedDatagram(f"natnet: rigid body id {rb_id} appears twice in one frame")
+        seen.add(rb_id)
+        if not params & TRACKING_VALID:
             continue
-        norm = math.sqrt(sum(q * q for q in rb.orientation))
-        if not (math.isfinite(norm) and all(map(math.isfinite, rb.position_m))):
-            raise MalformedDatagram(f"natnet: rigid body {rb.id} has a non-finite pose")
+        norm = math.sqrt(qx * qx + qy * qy + qz * qz + qw * qw)
+        if not (isfinite(norm) and isfinite(x) and isfinite(y) and isfinite(z)):
+            raise MalformedDatagram(f"natnet: rigid body {rb_id} has a non-finite pose")
         if abs(norm - 1.0) > QUAT_NORM_TOLERANCE:
-            raise MalformedDatagram(f"natnet: rigid body {rb.id} quaternion norm {norm:.6f} is not 1")
-        qx, qy, qz, qw = (q / norm for q in rb.orientation)
-        bodies[names.get(rb.id, str(rb.id))] = motive_to_world(rb.position_m, (qx, qy, qz, qw), up_axis)
+            raise MalformedDatagram(f"natnet: rigid body {rb_id} quaternion norm {norm:.6f} is not 1")
+        name = names.get(rb_id)
+        orientation = (qx / norm, qy / norm, qz / norm, qw / norm)
+        bodies[str(rb_id) if name is None else name] = motive_to_world((x, y, z), orientation, up_axis)
     return bodies

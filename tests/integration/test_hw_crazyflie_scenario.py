@@ -11,17 +11,16 @@ from __future__ import annotations
 
 import asyncio
 import contextlib
-from collections.abc import AsyncIterator, Callable, Sequence
+from collections.abc import AsyncIterator, Sequence
 from dataclasses import dataclass, field
-from typing import TypeVar
 
 import pytest
 
 from slingdrone_server.config import SlingDroneConfig, replace
-from slingdrone_server.core.geometry import Vec3, norm, sub
+from slingdrone_server.core.geometry import norm, sub
 from slingdrone_server.core.slingshot_flight import NEAR_M  # the core's "at p_des"
 from slingdrone_server.core.slingshot_modes import STALE_LAND_FACTOR
-from slingdrone_server.core.snapshot import Mode, Snapshot, Transition
+from slingdrone_server.core.snapshot import Mode
 from slingdrone_server.core.vehicle import (
     DroneCommand,
     EmergencyStop,
@@ -41,65 +40,11 @@ from tests.peers import crtp_codec as c
 from tests.peers.crtp_peer import CrtpPeer, ReceivedPacket, start_peer
 from tests.peers.crtp_testing import is_hl
 from tests.peers.crtp_vehicle import plan_end_m
+from tests.peers.scenario_watch import WAIT_S, ModeWatch
 from tests.peers.sim_vehicle import SimVehicle
 
 SEED = 4  # grab scenario: the first throw is released at 8.1 s and delivered by 15.2 s
-WAIT_S = 60.0
-T = TypeVar("T")
 FLIGHT_MODES = ("TAKEOFF", "HOVER", "SLINGSHOT", "RELEASED", "PROJECTILE", "SEARCH", "RETURN", "DELIVER")
-
-
-@dataclass(frozen=True, slots=True)
-class Mark:
-    """A transition with what held at its tick: the snapshot, the sim's truth, the packet count."""
-
-    transition: Transition
-    snapshot: Snapshot
-    previous: Snapshot | None  # the tick before
-    holding: str | None
-    drone_m: Vec3
-    n_packets: int
-
-
-class ModeWatch:
-    """An Output recording each transition (with the sim's truth) and waking whoever waits."""
-
-    def __init__(self, sim: SimWorld, peer: CrtpPeer) -> None:
-        self._sim, self._peer = sim, peer
-        self.marks: list[Mark] = []
-        self._last: Snapshot | None = None
-        self._ticked = asyncio.Event()
-
-    async def start(self) -> None: ...
-
-    async def stop(self) -> None: ...
-
-    def publish(self, snapshot: Snapshot, transitions: Sequence[Transition]) -> None:
-        world = self._sim.world
-        for tr in transitions:
-            self.marks.append(Mark(tr, snapshot, self._last, world.holding, world.drone_position_m,
-                                   len(self._peer.packets)))
-        self._last = snapshot
-        self._ticked.set()
-
-    async def _until(self, found: Callable[[], T | None]) -> T:
-        async with asyncio.timeout(WAIT_S):
-            while (hit := found()) is None:
-                self._ticked.clear()
-                await self._ticked.wait()
-            return hit
-
-    async def reach(self, mode: Mode, since: int = 0) -> Mark:
-        """The first transition into ``mode`` from mark index ``since`` on (waits for it)."""
-        return await self._until(
-            lambda: next((m for m in self.marks[since:] if m.transition.to_mode is mode), None))
-
-    async def tick_at(self, t_s: float) -> Snapshot:
-        """The first snapshot the daemon ticked at ``t_s`` (its clock) or later (waits for it)."""
-        return await self._until(lambda: self._last if self._last and self._last.t_s >= t_s else None)
-
-    def modes(self, since: int = 0) -> list[str]:
-        return [m.transition.to_mode.value for m in self.marks[since:]]
 
 
 @dataclass(slots=True)
@@ -148,7 +93,7 @@ async def hw_stack() -> AsyncIterator[HwStack]:
     stack: HwStack | None = None
     try:
         await link.connect()
-        watch = ModeWatch(sim, peer)
+        watch = ModeWatch(sim, lambda: len(peer.packets))
         stack_sent: list[tuple[float, DroneCommand]] = []
         daemon = Daemon(cfg, link, [watch], now=now, on_command=lambda t, cmd: stack_sent.append((t, cmd)))
         receiver = await open_receiver(cfg.mocap, now=now, queue_size=0, on_frame=daemon.on_mocap_frame,

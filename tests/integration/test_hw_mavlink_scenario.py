@@ -13,7 +13,7 @@ from __future__ import annotations
 import asyncio
 import contextlib
 import math
-from collections.abc import AsyncIterator, Awaitable, Callable, Sequence
+from collections.abc import AsyncIterator, Awaitable, Sequence
 from dataclasses import dataclass, field
 from typing import TypeVar
 
@@ -23,8 +23,8 @@ from pymavlink.dialects.v20 import ardupilotmega as mav2
 
 from slingdrone_server.config import SlingDroneConfig, replace
 from slingdrone_server.core.flightplan import evaluate
-from slingdrone_server.core.geometry import Vec3, norm, sub
-from slingdrone_server.core.snapshot import Mode, Snapshot, Transition
+from slingdrone_server.core.geometry import norm, sub
+from slingdrone_server.core.snapshot import Mode
 from slingdrone_server.core.vehicle import (
     DroneCommand, EmergencyStop, ExternalPose, FlyTrajectory, Grip, HoverAt, Land, TakeOff,
 )
@@ -34,10 +34,10 @@ from slingdrone_server.drones.mavlink import MavlinkLink, make_link
 from slingdrone_server.mocap.receiver import UdpMocapReceiver, open_receiver
 from slingdrone_server.sim.loop import SimWorld
 from tests.peers.mavlink_peer import MavlinkPeer, Received, ned, world
+from tests.peers.scenario_watch import WAIT_S, Mark, ModeWatch
 from tests.peers.sim_vehicle import SimVehicle
 
 SEED = 4  # grab scenario: the first throw is released early (≈ 8 s) and delivered by ≈ 16 s
-WAIT_S = 60.0
 T = TypeVar("T")
 NEAR_M = 0.05  # the core's "at p_des"
 FLIGHT_MODES = ("SLINGSHOT", "RELEASED", "PROJECTILE", "SEARCH", "RETURN", "DELIVER", "HOVER")
@@ -49,59 +49,6 @@ MOVING_MASK, HOLD_MASK = 2048, 2552  # type_mask: position + velocity + accel + 
 ON_PLAN_M = 2e-3  # time_boot_ms is rounded to 1 ms: ≤ 0.5 ms × 1 m/s, plus float32
 ARM, SET_MODE, TAKEOFF_CMD = mav2.MAV_CMD_COMPONENT_ARM_DISARM, mav2.MAV_CMD_DO_SET_MODE, mav2.MAV_CMD_NAV_TAKEOFF
 FORCE_DISARM, COPTER_GUIDED = 21196, 4  # ARM_DISARM param2 "even in flight"; ArduCopter's GUIDED
-
-
-@dataclass(frozen=True, slots=True)
-class Mark:
-    """A transition with what held at its tick: snapshot, the sim's truth, the message count."""
-
-    transition: Transition
-    snapshot: Snapshot
-    previous: Snapshot | None  # the tick before
-    holding: str | None
-    drone_m: Vec3
-    n_received: int
-
-
-class ModeWatch:
-    """An Output recording each transition (with the sim's truth) and waking whoever waits."""
-
-    def __init__(self, sim: SimWorld, peer: MavlinkPeer) -> None:
-        self._sim, self._peer = sim, peer
-        self.marks: list[Mark] = []
-        self._last: Snapshot | None = None
-        self._ticked = asyncio.Event()
-
-    async def start(self) -> None: ...
-    async def stop(self) -> None: ...
-
-    def publish(self, snapshot: Snapshot, transitions: Sequence[Transition]) -> None:
-        world_ = self._sim.world
-        for tr in transitions:
-            self.marks.append(Mark(tr, snapshot, self._last, world_.holding, world_.drone_position_m,
-                                   len(self._peer.received)))
-        self._last = snapshot
-        self._ticked.set()
-
-    async def until(self, found: Callable[[], T | None]) -> T:
-        """Re-check after every tick until ``found()`` gives something (waits for it)."""
-        async with asyncio.timeout(WAIT_S):
-            while (hit := found()) is None:
-                self._ticked.clear()
-                await self._ticked.wait()
-            return hit
-
-    async def reach(self, mode: Mode, since: int = 0) -> Mark:
-        """The first transition into ``mode`` from mark index ``since`` on (waits for it)."""
-        return await self.until(
-            lambda: next((m for m in self.marks[since:] if m.transition.to_mode is mode), None))
-
-    async def tick_at(self, t_s: float) -> Snapshot:
-        """The first snapshot ticked at ``t_s`` (the daemon's clock) or later (waits for it)."""
-        return await self.until(lambda: self._last if self._last and self._last.t_s >= t_s else None)
-
-    def modes(self) -> list[str]:
-        return [m.transition.to_mode.value for m in self.marks]
 
 
 @dataclass(slots=True)
@@ -125,7 +72,7 @@ class HwStack:
         await self.daemon.sender.flush()
 
     def after(self, mark: Mark, kind: str | None = None) -> list[Received]:
-        return [m for m in self.peer.received[mark.n_received:] if kind is None or m.type == kind]
+        return [m for m in self.peer.received[mark.n_packets:] if kind is None or m.type == kind]
 
 
 def grab_config() -> SlingDroneConfig:
@@ -155,7 +102,7 @@ async def hw_stack() -> AsyncIterator[HwStack]:
     stack: HwStack | None = None
     try:
         await link.connect()
-        watch = ModeWatch(sim, peer)
+        watch = ModeWatch(sim, lambda: len(peer.received))
         sent: list[tuple[float, DroneCommand]] = []
         daemon = Daemon(cfg, link, [watch], now=now, on_command=lambda t, cmd: sent.append((t, cmd)))
         receiver = await open_receiver(cfg.mocap, now=now, queue_size=0, on_frame=daemon.on_mocap_frame,
