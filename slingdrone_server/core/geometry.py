@@ -37,7 +37,7 @@ def norm(a: Vec3) -> float:
 
 def is_finite(values: tuple[float, ...]) -> bool:
     """True when every component is a real number (no NaN, no inf)."""
-    return all(math.isfinite(v) for v in values)
+    return all(map(math.isfinite, values))  # map: no generator frame per value (mocap hot path)
 
 
 def quat_from_euler_xyz(roll_rad: float, pitch_rad: float, yaw_rad: float) -> Quat:

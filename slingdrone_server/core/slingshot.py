@@ -49,11 +49,16 @@ def _real(value: object) -> bool:
 
 def _vectors_ok(position_m: object, orientation: object) -> bool:
     """A 3-vector and a quaternion of real numbers (NaN allowed: checked later, counted)."""
-    return (
+    if not (
         isinstance(position_m, tuple) and len(position_m) == 3
         and isinstance(orientation, tuple) and len(orientation) == 4
-        and all(_real(v) for v in (*position_m, *orientation))
-    )
+    ):
+        return False
+    values = position_m + orientation
+    return set(map(type, values)) <= _FLOAT_ONLY or all(map(_real, values))  # floats: the fast way
+
+
+_FLOAT_ONLY = frozenset({float})
 
 
 def _well_formed(pose: object) -> bool:
@@ -90,13 +95,14 @@ class SlingshotCore(ModeRules):
             return
         drone_seen = False
         objects: dict[str, Vec3] = {}
+        drone_body, update = self.config.mocap.drone_body, self.fusion.update
         for name, pose in bodies.items():
             if not (isinstance(name, str) and _well_formed(pose)):
                 self.counters.bad_inputs += 1
                 continue
-            if not self.fusion.update(t_s, name, pose, frame_number):
+            if not update(t_s, name, pose, frame_number):
                 continue  # counted by the tracker
-            if name == self.config.mocap.drone_body:
+            if name == drone_body:
                 drone_seen = True
             elif self.is_object(name):
                 objects[name] = pose.position_m
@@ -106,14 +112,12 @@ class SlingshotCore(ModeRules):
         self.on_frame_objects(objects)
 
     def _on_drone_sample(self, t_s: float, pose: Pose) -> None:
-        tracker = self.drone_tracker()
         if self.mode not in NO_TILT_CHECK:
             check = tilt_exceeded(pose.orientation, self.config.safety.tilt_limit_rad)
             if check:
                 self._emergency_stop(t_s, f"e-stop: mocap {check.reason}")
                 return
-        velocity_mps = tracker.velocity_mps if tracker else (0.0, 0.0, 0.0)
-        self.on_drone_sample(t_s, pose.position_m, velocity_mps)
+        self.on_drone_sample(t_s, pose.position_m)
 
     def feed_telemetry(self, tel: Telemetry) -> None:
         if not _telemetry_ok(tel, self.telemetry_t_s):
@@ -265,7 +269,6 @@ class SlingshotCore(ModeRules):
 
     def _snapshot(self, t_s: float) -> Snapshot:
         drone = self.drone_pose()
-        tracker = self.drone_tracker()
         d = sub(drone.position_m, self.p_des) if drone else (0.0, 0.0, 0.0)
         shown = self.shown(t_s)
         mocap = self.config.mocap
@@ -275,7 +278,7 @@ class SlingshotCore(ModeRules):
             mode=self.mode,
             hover_m=self.p_des,
             drone=drone,
-            drone_velocity_mps=tracker.velocity_mps if tracker else (0.0, 0.0, 0.0),
+            drone_velocity_mps=self.drone_velocity_mps(),
             hand=self.fusion.pose(mocap.hand_body),
             holder=self.fusion.pose(mocap.holder_body),
             objects=self.object_poses(),

@@ -78,13 +78,13 @@ class ModeRules(FlightRules):
 
     # ----- per mocap sample -----
 
-    def on_drone_sample(self, t_s: float, position_m: Vec3, velocity_mps: Vec3) -> None:
+    def on_drone_sample(self, t_s: float, position_m: Vec3) -> None:
         """Release detection needs every mocap sample, not just the 30 Hz ticks."""
         if self.mode not in HOLD_AT_P_DES:
             return
         d = sub(position_m, self.p_des)
         n = norm(d)
-        approach_mps = -dot(velocity_mps, d) / n if n > 0.0 else 0.0
+        approach_mps = -dot(self.drone_velocity_mps(), d) / n if n > 0.0 else 0.0
         self.detector.feed(AimSample(t_s, d, n, approach_mps, position_m))
 
     def on_frame_objects(self, objects: dict[str, Vec3]) -> None:

@@ -133,6 +133,11 @@ class CoreState:
     def drone_pose(self) -> Pose | None:
         return self.fusion.pose(self.config.mocap.drone_body)
 
+    def drone_velocity_mps(self) -> Vec3:
+        """The drone's filtered mocap velocity, zero before it was seen (fitted on demand)."""
+        tracker = self.fusion.get(self.config.mocap.drone_body)
+        return tracker.velocity_mps if tracker is not None else (0.0, 0.0, 0.0)
+
     def current_position(self) -> Vec3:
         """Best known position: mocap, else telemetry, else p_des."""
         drone = self.drone_pose()

@@ -16,23 +16,23 @@ _VEC3 = struct.Struct("=3d")  # one row of a C-order (n, 3) float64 array
 
 
 class Samples:
-    """A read-only numpy array that reads as the tuple of its rows (floats, or Vec3 tuples).
+    """Samples kept as a numpy array that read as the tuple of its rows (floats or Vec3s).
 
-    Prediction runs at 30 Hz and a frame often only draws the samples (numpy: ``np.asarray``
-    gets the array itself) or reads a few, so the tuple of Python floats (~60 tuples, the
-    largest cost of a closed-form prediction) is built on first use, once. Equal to, and
-    hashed like, that tuple; indexing, slicing (a tuple), ``len``, ``in``, iteration and
-    ``+`` act on it as on the tuple.
+    Prediction runs at 30 Hz and a frame often only draws the samples (``np.asarray`` gets
+    the array itself, read-only) or reads a few, so the tuple of Python floats, which costs
+    as much to build as the closed form costs to compute, is built on first use, once.
+    Equal to, and hashed like, that tuple; indexing, slicing (a tuple), ``len``, ``in``,
+    iteration and ``+`` act on it as on the tuple.
     """
 
     __slots__ = ("_array", "_items")
 
     def __init__(self, array: np.ndarray) -> None:
         """Takes ownership of ``array`` (n,) or (n, 3): the caller must not change it after."""
-        array = np.ascontiguousarray(array, dtype=float)
+        array = np.asarray(array, dtype=float)
         if not (array.ndim == 1 or (array.ndim == 2 and array.shape[1] == 3)):
             raise ValueError(f"samples must be (n,) or (n, 3), got shape {array.shape}")
-        self._array = array
+        self._array = np.ascontiguousarray(array)  # struct reads the rows straight from memory
         self._items: tuple[Any, ...] | None = None
 
     @property
@@ -78,10 +78,10 @@ class Samples:
         return repr(self.items)
 
     def __array__(self, dtype: Any = None, copy: bool | None = None) -> np.ndarray:
-        if copy or (dtype is not None and np.dtype(dtype) != self._array.dtype):
-            return self._array.astype(dtype or self._array.dtype)  # a fresh, writable copy
-        view = self._array.view()
-        view.flags.writeable = False  # the samples stay as the tuple says
+        if copy:
+            return self._array.astype(dtype or self._array.dtype)  # the caller's to change
+        view = self._array.view()  # numpy casts it if another dtype was asked for
+        view.flags.writeable = False  # the samples stay what the tuple says
         return view
 
 

@@ -22,6 +22,7 @@ Conventions, applied here and nowhere else:
 
 from __future__ import annotations
 
+import functools
 import math
 import struct
 from collections.abc import Mapping
@@ -78,19 +79,26 @@ def decode(datagram: bytes) -> tuple[int, dict[str, Pose]]:
 
 def _decode_object(datagram: bytes, offset: int) -> tuple[str, Pose | None]:
     raw_name, x, y, z, rx, ry, rz = _OBJECT.unpack_from(datagram, offset)
+    name = _object_name(raw_name)
+    values = (x, y, z, rx, ry, rz)
+    if not all(map(math.isfinite, values)):
+        raise MalformedDatagram(f"vicon object {name!r} has a non-finite value: {values}")
+    if not any(values):
+        return name, None  # all-zero pose: untracked this frame
+    position_m = (x / 1000.0, y / 1000.0, z / 1000.0)
+    return name, Pose(position_m, quat_from_euler_xyz(rx, ry, rz))
+
+
+@functools.lru_cache(maxsize=256)
+def _object_name(raw_name: bytes) -> str:
+    """The name in a 24-byte field (cached: the same few fields arrive 100 times a second)."""
     try:
         name = raw_name.split(b"\0", 1)[0].decode("utf-8")
     except UnicodeDecodeError as exc:
         raise MalformedDatagram(f"vicon object name {raw_name!r} is not UTF-8") from exc
     if not name:
         raise MalformedDatagram("vicon object with an empty name")
-    values = (x, y, z, rx, ry, rz)
-    if not all(math.isfinite(v) for v in values):
-        raise MalformedDatagram(f"vicon object {name!r} has a non-finite value: {values}")
-    if not any(values):
-        return name, None  # all-zero pose: untracked this frame
-    position_m = (x / 1000.0, y / 1000.0, z / 1000.0)
-    return name, Pose(position_m, quat_from_euler_xyz(rx, ry, rz))
+    return name
 
 
 def encode(frame_number: int, bodies: Mapping[str, Pose | None], pad_to: int | None = None) -> bytes:

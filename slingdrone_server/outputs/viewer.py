@@ -84,11 +84,11 @@ class ViewerOutput:
     def _make_server(self) -> viser.ViserServer:
         cfg = self._config.viewer
         server = viser.ViserServer(host=cfg.host, port=cfg.port, label="SlingDrone", verbose=False)
-        lo, hi = self._config.arena.min_m, self._config.arena.max_m
-        size_m = max(hi[0] - lo[0], hi[1] - lo[1])
-        # From outside a floor corner, above head height, looking at p_des (where the action is).
-        server.initial_camera.position = (hi[0] + 0.3 * size_m, lo[1] - 0.3 * size_m, lo[2] + 0.55 * size_m)
-        server.initial_camera.look_at = self._config.slingshot.hover_m
+        # Where a spectator stands: ~3.5 m from p_des, beside and a little above it, so the drone,
+        # the leash and throws of 1–2 m fill the view (zoom out for the whole arena).
+        hover = self._config.slingshot.hover_m
+        server.initial_camera.position = (hover[0] + 1.6, hover[1] - 2.9, hover[2] + 0.7)
+        server.initial_camera.look_at = (hover[0] + 0.2, hover[1] + 0.3, hover[2] - 0.45)
         return server
 
     def _add_gizmo(self, server: viser.ViserServer) -> Node:
