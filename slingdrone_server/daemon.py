@@ -96,13 +96,17 @@ class Daemon:
     # ----- the tick -----
     async def advance_to(self, t_s: float, *, wait_for_link: bool = False) -> None:
         """Run every tick due up to ``t_s``; with ``wait_for_link``, until the link took them."""
+        self.run_ticks_to(t_s)
+        if wait_for_link:
+            await self.sender.flush()
+
+    def run_ticks_to(self, t_s: float) -> None:
+        """The ticks of ``advance_to`` alone (replay calls it ~120 times per recorded second)."""
         if self._next_tick_s is None:
             self._next_tick_s = t_s
         while self._next_tick_s <= t_s:
             self._tick(self._next_tick_s)
             self._next_tick_s += self._period_s
-        if wait_for_link:
-            await self.sender.flush()
 
     def tick_at(self, t_s: float) -> None:
         """Run one tick at exactly ``t_s``: replay reproduces a recording's tick times bit for bit."""

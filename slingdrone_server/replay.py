@@ -48,6 +48,7 @@ from .wiring import OutputSet, build_outputs
 KINDS: tuple[MocapKind, ...] = ("vicon", "natnet")
 READ_ONLY = "replay is read-only: requests are not accepted"
 YIELD_EVERY_EVENTS = 200  # at max speed with a viewer, let its tasks run this often
+INPUT_TOPICS = frozenset({rs.TOPIC_DATAGRAM, rs.TOPIC_TELEMETRY, rs.TOPIC_REQUEST})  # move the clock
 
 
 @dataclass(frozen=True, slots=True)
@@ -63,7 +64,11 @@ class ReplayOptions:
 
 
 class ReplayLink:
-    """The DroneLink of a replay: every command is accepted, counted, and goes nowhere."""
+    """The DroneLink of a replay: every command is accepted, counted, and goes nowhere.
+
+    It never waits, so it offers ``send_now`` (daemon_commands.SendsNow): the daemon hands each
+    command over at once instead of through a task per pose.
+    """
 
     def __init__(self) -> None:
         self.sent: Counter[str] = Counter()
@@ -72,8 +77,11 @@ class ReplayLink:
     async def connect(self) -> None:
         return None
 
-    async def send(self, cmd: DroneCommand) -> None:
+    def send_now(self, cmd: DroneCommand) -> None:
         self.sent[type(cmd).__name__] += 1
+
+    async def send(self, cmd: DroneCommand) -> None:
+        self.send_now(cmd)
 
     async def telemetry(self) -> AsyncIterator[Telemetry]:
         """Recorded telemetry is fed by the replay itself; this stream only ends."""
@@ -163,7 +171,9 @@ class ReplayRun:
         wall0 = time.perf_counter()
         try:
             for topic, value in self.source.events():
-                await self._event(topic, value)
+                if topic in INPUT_TOPICS and (self.clock_s is None or value.t_s > self.clock_s):
+                    await self._time_passes(value.t_s)
+                self._event(topic, value)
             if self.synthesize and self.clock_s is not None:
                 await self.daemon.advance_to(self.clock_s)
             await self.daemon.sender.flush()
@@ -173,27 +183,25 @@ class ReplayRun:
             await self.daemon.stop()
             await self.link.close()
 
-    async def _event(self, topic: str, value: Any) -> None:
+    def _event(self, topic: str, value: Any) -> None:
+        """One event, after ``_time_passes`` ran for an input at a new time."""
         t_s = value.t_s
-        self.first_t_s = t_s if self.first_t_s is None else self.first_t_s
-        self.last_t_s = max(self.last_t_s, t_s)
-        if topic == rs.TOPIC_TICK:
-            self.recorded_ticks += 1
-            self.daemon.tick_at(t_s)
-            return
-        if topic == rs.TOPIC_TRANSITION:
-            self.recorded_transitions.append(value)
-            return
-        if topic == rs.TOPIC_COMMAND:
-            if not isinstance(value.command, ExternalPose):
-                self.recorded_flight_commands.append(value)
-            return
-        if self.clock_s is None or t_s > self.clock_s:
-            await self._time_passes(t_s)
+        if self.first_t_s is None:
+            self.first_t_s = t_s
+        if t_s > self.last_t_s:
+            self.last_t_s = t_s
         if topic == rs.TOPIC_DATAGRAM:
             self._datagram(value)
+        elif topic == rs.TOPIC_COMMAND:
+            if not isinstance(value.command, ExternalPose):
+                self.recorded_flight_commands.append(value)
         elif topic == rs.TOPIC_TELEMETRY:
             self.daemon.on_telemetry(value)
+        elif topic == rs.TOPIC_TICK:
+            self.recorded_ticks += 1
+            self.daemon.tick_at(t_s)
+        elif topic == rs.TOPIC_TRANSITION:
+            self.recorded_transitions.append(value)
         elif topic == rs.TOPIC_REQUEST:
             self._request(value)
 
@@ -201,17 +209,19 @@ class ReplayRun:
         """Everything at the current time is in: tick (captures), let the link drain, pace."""
         if self.clock_s is not None:
             if self.synthesize:
-                await self.daemon.advance_to(self.clock_s)
-            await self.daemon.sender.flush()
-        await self._pace(t_s)
+                self.daemon.run_ticks_to(self.clock_s)
+            if not self.daemon.sender.idle:  # (never, with the replay link: it takes at once)
+                await self.daemon.sender.flush()
+        if self.options.speed is not None or self.options.viewer:
+            await self._pace(t_s)
         self.clock_s = t_s
         self.progress.update(t_s)
 
     async def _pace(self, t_s: float) -> None:
         speed = self.options.speed
-        if speed is None:
+        if speed is None:  # as fast as possible, but a viewer's tasks must get a turn
             self._events += 1
-            if self.options.viewer and self._events % YIELD_EVERY_EVENTS == 0:
+            if self._events % YIELD_EVERY_EVENTS == 0:
                 await asyncio.sleep(0)
             return
         now = time.monotonic()

@@ -48,15 +48,20 @@ class BodyStats:
             self.first_t_s, self.origin_m, self.quat_ref = t_s, p, q
         self.frames += 1
         self.last_t_s = t_s
-        o, s = self.origin_m, self.sums
-        for axis in range(3):
-            d = p[axis] - o[axis]
-            s[axis] += d
-            s[axis + 3] += d * d
-        r, qs = self.quat_ref, self.quat_sum
-        sign = 1.0 if q[0] * r[0] + q[1] * r[1] + q[2] * r[2] + q[3] * r[3] >= 0 else -1.0
-        for i in range(4):
-            qs[i] += sign * q[i]
+        (x, y, z), (ox, oy, oz), s = p, self.origin_m, self.sums  # unrolled: 100 Hz × every body
+        dx, dy, dz = x - ox, y - oy, z - oz
+        s[0] += dx
+        s[1] += dy
+        s[2] += dz
+        s[3] += dx * dx
+        s[4] += dy * dy
+        s[5] += dz * dz
+        (qx, qy, qz, qw), (rx, ry, rz, rw), qs = q, self.quat_ref, self.quat_sum
+        sign = 1.0 if qx * rx + qy * ry + qz * rz + qw * rw >= 0 else -1.0
+        qs[0] += sign * qx
+        qs[1] += sign * qy
+        qs[2] += sign * qz
+        qs[3] += sign * qw
 
     def summary(self) -> dict[str, object]:
         n, s = max(1, self.frames), self.sums
@@ -88,8 +93,12 @@ class StreamStats:
         self._intervals_s: list[float] = []
 
     def on_frame(self, frame: MocapFrame) -> None:
+        bodies = self.bodies
         for name, pose in frame.bodies.items():
-            self.bodies.setdefault(name, BodyStats()).add(frame.t_s, pose)
+            stats = bodies.get(name)
+            if stats is None:
+                stats = bodies[name] = BodyStats()
+            stats.add(frame.t_s, pose)
         last, number = self._last_number, frame.frame_number
         if last is not None:
             if number == last:

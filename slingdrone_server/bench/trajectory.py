@@ -77,6 +77,11 @@ def _race(fast: Callable[[Pull], object], slow: Callable[[Pull], object], pulls:
     return out
 
 
+def _read_all(traj: Trajectory) -> tuple[float, Vec3]:
+    """Read the samples as Python tuples, as the feed does (the first read builds them)."""
+    return traj.times_s[-1], traj.points_m[-1]
+
+
 def run(quick: bool) -> dict[str, Any]:
     cfg, gain_k = BallisticsConfig(), SlingshotConfig().gain_k
     start: Vec3 = SlingshotConfig().hover_m
@@ -88,14 +93,6 @@ def run(quick: bool) -> dict[str, Any]:
 
     def slow(pull: Pull) -> Trajectory:
         return reference_quadratic(start, pull, cfg, gain_k)
-
-    def fast_read(pull: Pull) -> tuple[float, Vec3]:
-        traj = fast(pull)
-        return traj.times_s[-1], traj.points_m[-1]
-
-    def slow_read(pull: Pull) -> tuple[float, Vec3]:
-        traj = slow(pull)
-        return traj.times_s[-1], traj.points_m[-1]
 
     def fast_landing(pull: Pull) -> Vec3 | None:
         return quadratic_flight(start, v0_from_displacement(pull, gain_k), c, g).crossing_m(0.0)
@@ -109,8 +106,10 @@ def run(quick: bool) -> dict[str, Any]:
     result: dict[str, Any] = {**_race(fast, slow, pulls, repeats),
                               "max_landing_error_m": error_m, "trajectories": len(pulls),
                               "sample_points": cfg.sample_points, "repeats": repeats}
-    for prefix, pair in (("read", (fast_read, slow_read)), ("landing", (fast_landing, slow_landing))):
-        race = _race(*pair, pulls, repeats)
+    races = {"read": (lambda p: _read_all(fast(p)), lambda p: _read_all(slow(p))),
+             "landing": (fast_landing, slow_landing)}
+    for prefix, (fast_fn, slow_fn) in races.items():
+        race = _race(fast_fn, slow_fn, pulls, repeats)
         result.update({f"{prefix}_{key}": value for key, value in race.items()})
     return result
 

@@ -82,13 +82,15 @@ def _quadratic_to_floor(
     if sampled is None:
         return None
     points, times, t_floor, apex = sampled
-    traj = sampled_trajectory("quadratic", start_m, v0_mps, points, times, EndKind.FLOOR, t_floor, apex, None)
+    traj = sampled_trajectory("quadratic", start_m, v0_mps, points, times, EndKind.FLOOR, t_floor, apex,
+                              None)
     (x0, y0, _), end, lo, hi = start_m, traj.end_m, arena.min_m, arena.max_m
     if not (within(lo, hi, end) and within(lo, hi, apex)):
         return None
-    x1, y1, _ = end
-    if objects and not clear_of(objects, (min(x0, x1), min(y0, y1), 0.0), (max(x0, x1), max(y0, y1), apex[2])):
-        return None
+    if objects:
+        x1, y1, _ = end
+        if not clear_of(objects, (min(x0, x1), min(y0, y1), 0.0), (max(x0, x1), max(y0, y1), apex[2])):
+            return None
     return traj
 
 

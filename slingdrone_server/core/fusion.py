@@ -55,12 +55,13 @@ def least_squares_velocity(times_s: Sequence[float], positions_m: Sequence[Vec3]
     if denom <= 0.0:
         return ZERO_VEC
     xs, ys, zs = zip(*positions_m)
-    return (_slope(dts, xs, denom), _slope(dts, ys, denom), _slope(dts, zs, denom))
-
-
-def _slope(dts: list[float], values: Sequence[float], denom: float) -> float:
-    mean = sum(values) / len(values)
-    return sum([dt * (v - mean) for dt, v in zip(dts, values)]) / denom
+    mean_x, mean_y, mean_z = sum(xs) / n, sum(ys) / n, sum(zs) / n
+    sx = sy = sz = 0.0
+    for dt, x, y, z in zip(dts, xs, ys, zs):
+        sx += dt * (x - mean_x)
+        sy += dt * (y - mean_y)
+        sz += dt * (z - mean_z)
+    return (sx / denom, sy / denom, sz / denom)
 
 
 class BodyTracker:

@@ -29,10 +29,10 @@ class Samples:
 
     def __init__(self, array: np.ndarray) -> None:
         """Takes ownership of ``array`` (n,) or (n, 3): the caller must not change it after."""
-        array = np.asarray(array, dtype=float)
+        array = np.asarray(array, dtype=float, order="C")  # C order: struct reads rows in place
         if not (array.ndim == 1 or (array.ndim == 2 and array.shape[1] == 3)):
             raise ValueError(f"samples must be (n,) or (n, 3), got shape {array.shape}")
-        self._array = np.ascontiguousarray(array)  # struct reads the rows straight from memory
+        self._array = array
         self._items: tuple[Any, ...] | None = None
 
     @property

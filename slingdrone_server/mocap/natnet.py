@@ -118,8 +118,12 @@ class Cursor:
 
     def count(self, what: str, min_item_bytes: int) -> int:
         """An i32 count, refused if negative or if the items cannot fit in what is left."""
-        (n,) = self.take(I32)
-        if n < 0 or n * min_item_bytes > self.end - self.pos:
+        pos = self.pos + I32.size  # take(I32), inlined: a frame has seven counts
+        if pos > self.end:
+            raise MalformedDatagram(f"natnet: need a {what} count at {self.pos}, have {self.remaining}")
+        (n,) = I32.unpack_from(self.buf, self.pos)
+        self.pos = pos
+        if n < 0 or n * min_item_bytes > self.end - pos:
             raise MalformedDatagram(f"natnet: {what} count {n} impossible with {self.remaining} B left")
         return n
 

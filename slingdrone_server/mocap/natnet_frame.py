@@ -41,6 +41,8 @@ _F32 = struct.Struct("<f")
 _SUFFIX = struct.Struct("<IIdQQQ")  # timecode, subframe, timestamp, three clock stamps
 _PRECISION = struct.Struct("<II")  # NatNet >= 4.1
 _TAIL = struct.Struct("<hi")  # frame params, end-of-data tag
+_END = struct.Struct("<" + _SUFFIX.format[1:] + _TAIL.format[1:])  # read at once: NatNet < 4.1
+_END_PRECISE = struct.Struct("<" + _SUFFIX.format[1:] + _PRECISION.format[1:] + _TAIL.format[1:])
 TRACKING_VALID = 0x01  # rigid body params bit 0
 QUAT_NORM_TOLERANCE = 1e-3
 
@@ -118,11 +120,13 @@ class FrameOfData:
 
 def decode_frame(payload: bytes, version: Version) -> FrameOfData:
     """Decode a FRAMEOFDATA payload (the message without its 4-byte header)."""
-    (number, sets, unlabeled, rows, skeletons, labeled, plates, devices, suffix, precision,
-     (params, end_tag)) = _walk(payload, version, keep=True)  # fmt: skip
+    number, sets, unlabeled, rows, skeletons, labeled, plates, devices, end = _walk(
+        payload, version, keep=True
+    )
+    precision = (end[6], end[7]) if has_section_sizes(version) else (0, 0)
     return FrameOfData(
         number, sets, unlabeled, tuple(map(_rigid_body, rows)), skeletons, labeled, plates, devices,
-        *suffix, precision, params, end_tag,
+        *end[:6], precision, *end[-2:],
     )  # fmt: skip
 
 
@@ -154,13 +158,10 @@ def _walk(payload: bytes, version: Version, keep: bool) -> tuple:
     labeled = _section(cur, sized, "labeled marker", _LABELED_MARKER.size, _labeled_markers, keep)
     plates = _section(cur, sized, "force plate", 8, _analog, keep)
     devices = _section(cur, sized, "device", 8, _analog, keep)
-    suffix = cur.take(_SUFFIX)
-    precision = cur.take(_PRECISION) if sized else (0, 0)
-    tail = cur.take(_TAIL)
+    end = cur.take(_END_PRECISE if sized else _END)  # suffix, [precision], tail
     if cur.remaining:
         raise MalformedDatagram(f"natnet: {cur.remaining} B left after the end of a frame")
-    return (frame_number, marker_sets, unlabeled, rows, skeletons, labeled, plates, devices,
-            suffix, precision, tail)  # fmt: skip
+    return frame_number, marker_sets, unlabeled, rows, skeletons, labeled, plates, devices, end
 
 
 def _section(
@@ -298,7 +299,9 @@ def _raw_rigid_body(rb: RigidBody) -> RawRigidBody:
     return (rb.id, *rb.position_m, *rb.orientation, rb.mean_error_m, rb.params)
 
 
-def world_poses(rows: Iterable[RawRigidBody], names: Mapping[int, str], up_axis: str = "y") -> dict[str, Pose]:
+def world_poses(
+    rows: Iterable[RawRigidBody], names: Mapping[int, str], up_axis: str = "y"
+) -> dict[str, Pose]:
     """Tracking-valid rigid bodies (raw rows) as {name: world pose}; an id without a name is keyed
     by its decimal id. A valid body with a non-finite pose or a quaternion that is not unit length
     (beyond float32 rounding) makes the frame malformed: it must never reach the core."""

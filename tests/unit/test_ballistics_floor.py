@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import dataclasses
-import math
 
 import numpy as np
 import pytest
@@ -64,7 +63,8 @@ def test_samples_match_a_tight_integration_to_1e_10(cfg, pull) -> None:
     np.testing.assert_allclose(points[:-1], _dop853(cfg, start, v0, times)[:-1], rtol=0, atol=1e-10)
     if flight.t_up_s > 0.0:
         assert apex[2] == flight.z_fall_m
-        np.testing.assert_allclose(apex, _dop853(cfg, start, v0, np.array([0.0, flight.t_up_s]))[1], atol=1e-10)
+        at_apex = _dop853(cfg, start, v0, np.array([0.0, flight.t_up_s]))[1]
+        np.testing.assert_allclose(apex, at_apex, rtol=0, atol=1e-10)
     else:
         assert apex == start
 
