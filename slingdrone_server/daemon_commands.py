@@ -37,6 +37,8 @@ class SenderStats:
 
 @runtime_checkable
 class SendsNow(Protocol):
+    """What a link that never waits offers besides ``DroneLink.send``."""
+
     def send_now(self, cmd: DroneCommand) -> None:
         """Deliver ``cmd`` before returning; raises what ``DroneLink.send`` raises."""
         ...

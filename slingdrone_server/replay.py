@@ -172,7 +172,10 @@ class ReplayRun:
         try:
             for topic, value in self.source.events():
                 if topic in INPUT_TOPICS and (self.clock_s is None or value.t_s > self.clock_s):
-                    await self._time_passes(value.t_s)
+                    if self._time_passes():  # a coroutine only when there is something to wait for
+                        await self._drain_and_pace(value.t_s)
+                    self.clock_s = value.t_s
+                    self.progress.update(value.t_s)
                 self._event(topic, value)
             if self.synthesize and self.clock_s is not None:
                 await self.daemon.advance_to(self.clock_s)
@@ -184,7 +187,7 @@ class ReplayRun:
             await self.link.close()
 
     def _event(self, topic: str, value: Any) -> None:
-        """One event, after ``_time_passes`` ran for an input at a new time."""
+        """One event, once the clock moved to it (if it is an input at a new time)."""
         t_s = value.t_s
         if self.first_t_s is None:
             self.first_t_s = t_s
@@ -205,17 +208,17 @@ class ReplayRun:
         elif topic == rs.TOPIC_REQUEST:
             self._request(value)
 
-    async def _time_passes(self, t_s: float) -> None:
-        """Everything at the current time is in: tick (captures), let the link drain, pace."""
-        if self.clock_s is not None:
-            if self.synthesize:
-                self.daemon.run_ticks_to(self.clock_s)
-            if not self.daemon.sender.idle:  # (never, with the replay link: it takes at once)
-                await self.daemon.sender.flush()
-        if self.options.speed is not None or self.options.viewer:
-            await self._pace(t_s)
-        self.clock_s = t_s
-        self.progress.update(t_s)
+    def _time_passes(self) -> bool:
+        """Everything at the current time is in: run the ticks due (captures). True when the
+        link must drain (never, with the replay link: it takes each command at once) or pacing
+        must wait before the clock moves on."""
+        if self.synthesize and self.clock_s is not None:
+            self.daemon.run_ticks_to(self.clock_s)
+        return not self.daemon.sender.idle or self.options.speed is not None or self.options.viewer
+
+    async def _drain_and_pace(self, t_s: float) -> None:
+        await self.daemon.sender.flush()
+        await self._pace(t_s)
 
     async def _pace(self, t_s: float) -> None:
         speed = self.options.speed

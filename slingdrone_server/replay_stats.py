@@ -20,10 +20,11 @@ from .core.geometry import Pose
 from .core.snapshot import Snapshot, Transition
 from .core.vehicle import DroneCommand, ExternalPose
 from .mocap.base import MocapFrame
+from .replay_encoding import ExactEncoder
 
 ARRIVAL_GAP_PERIODS = 3.0  # an arrival gap longer than this many median periods is a gap
 PROGRESS_EVERY_S = 0.2
-_POSE = struct.Struct("<9d")  # sent t_s, pose t_s, position, orientation
+_POSE = struct.Struct("<c9d")  # tag, sent t_s, pose t_s, position, orientation
 
 
 @dataclass(slots=True)
@@ -132,12 +133,14 @@ class StreamStats:
 class DigestOutput:
     """``Output`` hashing every snapshot published and every command sent, in order.
 
-    ``repr`` of the frozen dataclasses prints every float exactly (ExternalPose: its packed
-    float64s), so equal digests mean bit-identical output streams.
+    Each is hashed as its exact bytes (:mod:`.replay_encoding`; ExternalPose, the 100 Hz bulk,
+    as its packed float64s behind a tag of its own), so equal digests mean bit-identical
+    output streams.
     """
 
     def __init__(self) -> None:
         self._hash = hashlib.sha256()
+        self._encoder = ExactEncoder()
         self.snapshots = 0
         self.commands = 0
 
@@ -146,15 +149,15 @@ class DigestOutput:
 
     def publish(self, snapshot: Snapshot, transitions: Sequence[Transition]) -> None:
         self.snapshots += 1
-        self._hash.update(repr((snapshot, tuple(transitions))).encode())
+        self._hash.update(self._encoder.encode((snapshot, tuple(transitions))))
 
     def add_command(self, t_s: float, cmd: DroneCommand) -> None:
         self.commands += 1
-        if isinstance(cmd, ExternalPose):  # the 100 Hz bulk: its float64s, packed, are cheaper
+        if isinstance(cmd, ExternalPose):
             p = cmd.pose
-            self._hash.update(_POSE.pack(t_s, cmd.t_s, *p.position_m, *p.orientation))
+            self._hash.update(_POSE.pack(b"P", t_s, cmd.t_s, *p.position_m, *p.orientation))
         else:
-            self._hash.update(repr((t_s, cmd)).encode())
+            self._hash.update(self._encoder.encode((t_s, cmd)))
 
     async def stop(self) -> None:
         return None

@@ -7,8 +7,9 @@ same run on the same file: a read-only pass (records out of the file, nothing de
 ratios of like with like. ``core_us`` is the
 floor any replay pays: the same records decoded and fed straight into a ``SlingshotCore``
 (mocap, telemetry, requests, 30 Hz ticks) with no daemon, link or replay bookkeeping;
-``replay_vs_core`` is what the daemon and the replay engine add on top. Best of N repeats
-(the machine is shared: noise only ever adds time).
+``replay_vs_core`` is what the daemon and the replay engine add on top; ``frame_us`` splits
+the replay's time per decoded mocap frame into decode, core, and daemon + replay. Best of N
+repeats (the machine is shared: noise only ever adds time).
 """
 
 from __future__ import annotations
@@ -63,7 +64,7 @@ def _core_pass(events: list[Event], config: SlingDroneConfig, synthesize: bool) 
         if topic == rs.TOPIC_DATAGRAM:
             frame = decoder.feed(value.t_s, value.sender, value.data)
             if frame is not None:
-                core.feed_mocap(frame.t_s, frame.bodies)
+                core.feed_mocap(frame.t_s, frame.bodies, frame_number=frame.frame_number)
                 if synthesize and not took_off:
                     took_off = core.request(frame.t_s, TakeOffRequest()) is None
         elif topic == rs.TOPIC_TELEMETRY:
@@ -98,11 +99,18 @@ def _figures(path: Path, options: ReplayOptions, read: Callable[[], object],
     decode_s = _best_s(lambda: _decode_datagrams(datagrams, config), repeats)
     core_s = _best_s(lambda: _core_pass(events, config, source.format != "mcap"), repeats)
     replay_s, summary = _replay_s(path, options, repeats)
-    n = len(events)
+    n, frames = len(events), max(1, summary["mocap_frames"])
     return {
         "records": n,
         "datagrams": len(datagrams),
+        "frames": summary["mocap_frames"],
         "duration_s": summary["duration_s"],
+        "frame_us": {  # the same times per decoded mocap frame (ticks, telemetry, ... included)
+            "decode": 1e6 * decode_s / frames,
+            "core": 1e6 * (core_s - decode_s) / frames,
+            "daemon_and_replay": 1e6 * (replay_s - core_s) / frames,
+            "replay": 1e6 * replay_s / frames,
+        },
         "read_us": 1e6 * read_s / n,
         "records_us": 1e6 * records_s / n,
         "decode_us_per_datagram": 1e6 * decode_s / len(datagrams),
@@ -169,4 +177,9 @@ def describe(result: dict[str, Any]) -> list[str]:
             f"{fig['records_us']:.1f} µs, decode+core {fig['core_us']:.1f} µs, replay "
             f"{fig['replay_us']:.1f} µs ({fig['replay_vs_read']:.0f}× read, "
             f"{fig['replay_vs_core']:.1f}× decode+core)")
+        per = fig["frame_us"]
+        lines.append(
+            f"  per mocap frame ({fig['frames']}): decode {per['decode']:.1f} µs + core "
+            f"{per['core']:.1f} µs + daemon and replay {per['daemon_and_replay']:.1f} µs = "
+            f"replay {per['replay']:.1f} µs")
     return lines

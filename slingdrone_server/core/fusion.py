@@ -92,15 +92,22 @@ class BodyTracker:
             return False
         if not self._accept_order(t_s, frame_number):
             return False
+        window, times = self._window, self._times
         if t_s - self._last_t_s > self.max_gap_s:
-            self._window.clear()
+            window.clear()
         self._last_t_s = t_s
         if frame_number is not None:
             self._last_frame = frame_number
         self._pose = pose
-        self._window.append((t_s, pose.position_m))
-        self._times.append(t_s)
-        self._trim()
+        window.append((t_s, pose.position_m))
+        times.append(t_s)
+        # Trim, keeping one sample older than the window: the 2-sample fallback after drops.
+        start_s = t_s - self.window_s
+        while len(window) > 2 and window[1][0] < start_s:
+            window.popleft()
+        rate_start_s = t_s - self.rate_window_s
+        while times and times[0] < rate_start_s:
+            times.popleft()
         self._velocity = None
         self.stats.accepted += 1
         return True
@@ -120,15 +127,6 @@ class BodyTracker:
             self.stats.out_of_order += 1
             return False
         return True
-
-    def _trim(self) -> None:
-        # Keep one sample older than the window: the 2-sample fallback after dropped frames.
-        window, start_s = self._window, self._last_t_s - self.window_s
-        while len(window) > 2 and window[1][0] < start_s:
-            window.popleft()
-        times, rate_start_s = self._times, self._last_t_s - self.rate_window_s
-        while times and times[0] < rate_start_s:
-            times.popleft()
 
     def _estimate(self) -> tuple[Vec3, bool]:
         start = self._last_t_s - self.window_s

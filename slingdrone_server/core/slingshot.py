@@ -41,6 +41,7 @@ from .vehicle import DroneCommand, Telemetry
 OPTION_MODES = frozenset({Mode.IDLE, Mode.HOVER, Mode.SLINGSHOT})
 POINTINGS = ("slingshot", "linear")
 NO_TILT_CHECK = frozenset({Mode.IDLE, Mode.ESTOP})  # motors off: a carried drone may tilt
+_FLOAT_ONLY = frozenset({float})
 
 
 def _real(value: object) -> bool:
@@ -56,9 +57,6 @@ def _vectors_ok(position_m: object, orientation: object) -> bool:
         return False
     values = position_m + orientation
     return set(map(type, values)) <= _FLOAT_ONLY or all(map(_real, values))  # floats: the fast way
-
-
-_FLOAT_ONLY = frozenset({float})
 
 
 def _well_formed(pose: object) -> bool:

@@ -49,6 +49,9 @@ class Shown:
     ball_m: Vec3 | None = None
 
 
+NOTHING_SHOWN = Shown()
+
+
 class ModeRules(FlightRules):
     """Entry actions and tick rules of TAKEOFF, HOVER, SLINGSHOT, LANDING; the safety step."""
 
@@ -88,8 +91,10 @@ class ModeRules(FlightRules):
         self.detector.feed(AimSample(t_s, d, n, approach_mps, position_m))
 
     def on_frame_objects(self, objects: dict[str, Vec3]) -> None:
+        if not (self.grip_closed and objects):
+            return
         drone = self.drone_pose()
-        if self.grip_closed and drone is not None and objects:
+        if drone is not None:
             self.attach.feed(drone.position_m, objects)
 
     # ----- tick -----
@@ -209,6 +214,6 @@ class ModeRules(FlightRules):
         elif ball_m is not None and self.ball is not None:
             traj, frozen, target = self.ball.trajectory, True, self.ball.trajectory.end_m
         else:
-            return Shown(ball_m=ball_m)
+            return NOTHING_SHOWN  # ball_m is None here (a ball in flight takes the branch above)
         goal = ground_goal(traj) if self.config.slingshot.ground_goal else None
         return Shown(traj, frozen, target, goal, ball_m)

@@ -14,7 +14,7 @@ from ..errors import MalformedDatagram
 from . import vicon
 from .base import MocapFrame, ReceiverStats
 from .natnet import MessageId, ServerInfo, Version, decode_model_def, decode_server_info, split_message
-from .natnet_frame import decode_rigid_bodies, world_poses
+from .natnet_frame import FrameReader, world_poses
 
 MocapKind = Literal["vicon", "natnet"]
 MAX_UDP_PAYLOAD = 65507
@@ -58,6 +58,7 @@ class MocapDecoder:
         self.server_info: ServerInfo | None = None
         self._given_names: dict[int, str] = dict(names or {})
         self._names = dict(self._given_names)
+        self._frames = FrameReader()
         self._last_frame_number: int | None = None
         self._bodies_this_frame: set[str] = set()
         self._stats = ReceiverStats()
@@ -99,7 +100,8 @@ class MocapDecoder:
         last, number = self._last_frame_number, frame.frame_number
         if last is None or number > last or last - number > self.restart_gap_frames:
             self._last_frame_number = number
-            self._bodies_this_frame = set(frame.bodies)
+            if self.kind == "vicon":  # only Vicon splits a frame over datagrams
+                self._bodies_this_frame = set(frame.bodies)
             return True
         split_part = self.kind == "vicon" and number == last and bool(frame.bodies)
         if split_part and frame.bodies.keys().isdisjoint(self._bodies_this_frame):
@@ -113,7 +115,7 @@ class MocapDecoder:
             return MocapFrame(t_s, frame_number, bodies)
         message_id, payload = split_message(data)
         if message_id == MessageId.FRAMEOFDATA:
-            frame_number, rows = decode_rigid_bodies(payload, self.natnet_version)
+            frame_number, rows = self._frames.decode(payload, self.natnet_version)
             return MocapFrame(t_s, frame_number, world_poses(rows, self._names, self.natnet_up_axis))
         if message_id == MessageId.SERVERINFO:
             info = decode_server_info(payload)

@@ -17,7 +17,7 @@ import enum
 import socket
 import struct
 from collections.abc import Iterator
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from ..core.geometry import IDENTITY_QUAT, Pose, Quat, Vec3
 from ..errors import MalformedDatagram
@@ -71,15 +71,28 @@ def has_rb_desc_orientation(version: Version) -> bool:
     return version >= (4, 2)
 
 
+@dataclass(slots=True)
+class CursorTrace:
+    """What a walk over a buffer decided on: every count and byte size it read and every
+    string (raw, with its NUL), by offset. Equal at the same offsets = the same walk."""
+
+    ints: list[tuple[int, int]] = field(default_factory=list)
+    strings: list[tuple[int, bytes]] = field(default_factory=list)
+    mark: int = -1  # an offset the walker wants to remember
+
+
 class Cursor:
     """Bounds-checked reader over ``buf[pos:end]``; every overrun is a MalformedDatagram."""
 
-    __slots__ = ("buf", "pos", "end")
+    __slots__ = ("buf", "pos", "end", "trace")
 
-    def __init__(self, buf: bytes, pos: int = 0, end: int | None = None) -> None:
+    def __init__(
+        self, buf: bytes, pos: int = 0, end: int | None = None, trace: CursorTrace | None = None
+    ) -> None:
         self.buf = buf
         self.pos = pos
         self.end = len(buf) if end is None else end
+        self.trace = trace
 
     @property
     def remaining(self) -> int:
@@ -110,6 +123,8 @@ class Cursor:
         if nul < 0:
             raise MalformedDatagram(f"natnet: unterminated string at {self.pos}")
         raw = self.buf[self.pos : nul]
+        if self.trace is not None:
+            self.trace.strings.append((self.pos, self.buf[self.pos : nul + 1]))
         self.pos = nul + 1
         try:
             return raw.decode("utf-8")
@@ -122,6 +137,8 @@ class Cursor:
         if pos > self.end:
             raise MalformedDatagram(f"natnet: need a {what} count at {self.pos}, have {self.remaining}")
         (n,) = I32.unpack_from(self.buf, self.pos)
+        if self.trace is not None:
+            self.trace.ints.append((self.pos, n))
         self.pos = pos
         if n < 0 or n * min_item_bytes > self.end - pos:
             raise MalformedDatagram(f"natnet: {what} count {n} impossible with {self.remaining} B left")
@@ -134,6 +151,8 @@ class Cursor:
     def section_end(self) -> int:
         """An i32 byte size (the caller knows one is there) as an absolute end offset."""
         (size,) = self.take(I32)
+        if self.trace is not None:
+            self.trace.ints.append((self.pos - I32.size, size))
         if not 0 <= size <= self.end - self.pos:
             raise MalformedDatagram(f"natnet: section size {size} with {self.remaining} B left")
         return self.pos + size

@@ -31,12 +31,11 @@ from typing import TypeVar
 
 from ..core.geometry import Pose, Quat, Vec3
 from ..errors import MalformedDatagram
-from .natnet import I32, VEC3, Cursor, MessageId, Version, cstr_bytes, has_section_sizes
+from .natnet import I32, VEC3, Cursor, CursorTrace, MessageId, Version, cstr_bytes, has_section_sizes
 from .natnet import motive_to_world, pack_message
 
 _RIGID_BODY = struct.Struct("<i3f4ffh")  # 38 B
 _LABELED_MARKER = struct.Struct("<I3ffhf")  # 26 B; the id's bits read unsigned
-_ASSETS = struct.Struct("<ii")  # count, byte size (NatNet >= 4.1)
 _F32 = struct.Struct("<f")
 _SUFFIX = struct.Struct("<IIdQQQ")  # timecode, subframe, timestamp, three clock stamps
 _PRECISION = struct.Struct("<II")  # NatNet >= 4.1
@@ -135,26 +134,76 @@ def decode_rigid_bodies(payload: bytes, version: Version) -> tuple[int, tuple[Ra
 
     Every other section is checked exactly as :func:`decode_frame` checks it (so the same bytes
     are malformed), then stepped over: building marker objects nobody reads would cost more
-    than all the rest of the decode.
+    than all the rest of the decode. :class:`FrameReader` does the same, faster, for a stream.
     """
     parts = _walk(payload, version, keep=False)
     return parts[0], parts[3]
 
 
-def _walk(payload: bytes, version: Version, keep: bool) -> tuple:
+class FrameReader:
+    """:func:`decode_rigid_bodies` for one stream, remembering the layouts it has seen.
+
+    A stream's frames keep one layout (where each count, size and name sits, and its value)
+    until a marker or body comes or goes, so most frames are read by one struct call that
+    also checks every count, size and name against a remembered layout of the same length.
+    Equal there means the walk would take the same path, so the result, and which frames are
+    malformed, are exactly those of :func:`decode_rigid_bodies`. Other frames are walked.
+    """
+
+    def __init__(self, max_layouts: int = 16) -> None:
+        self.max_layouts = max_layouts  # markers that come and go cycle through a few lengths
+        self._layouts: dict[tuple[Version, int], _Layout] = {}
+
+    def decode(self, payload: bytes, version: Version) -> tuple[int, tuple[RawRigidBody, ...]]:
+        key = (version, len(payload))
+        layout = self._layouts.get(key)
+        if layout is not None:
+            values = layout.ints.unpack_from(payload)
+            if values[1:] == layout.values and layout.same_strings(payload):
+                return values[0], tuple(_RIGID_BODY.iter_unpack(payload[layout.rows]))
+        trace = CursorTrace()
+        parts = _walk(payload, version, keep=False, trace=trace)
+        if len(self._layouts) >= self.max_layouts:
+            self._layouts.clear()
+        self._layouts[key] = _Layout.of(trace, len(parts[3]))
+        return parts[0], parts[3]
+
+
+@dataclass(frozen=True, slots=True)
+class _Layout:
+    ints: struct.Struct  # the frame number, then every traced count and size at its offset
+    values: tuple[int, ...]  # what those counts and sizes were
+    strings: tuple[tuple[int, bytes], ...]  # (offset, raw name with its NUL)
+    rows: slice  # the rigid body rows
+
+    @staticmethod
+    def of(trace: CursorTrace, n_rows: int) -> _Layout:
+        fmt, end = ["<i"], I32.size  # the frame number leads
+        for at, _ in trace.ints:
+            fmt.append(f"{at - end}xi" if at > end else "i")
+            end = at + I32.size
+        rows = slice(trace.mark, trace.mark + n_rows * _RIGID_BODY.size) if n_rows else slice(0, 0)
+        values = tuple(value for _, value in trace.ints)
+        return _Layout(struct.Struct("".join(fmt)), values, tuple(trace.strings), rows)
+
+    def same_strings(self, payload: bytes) -> bool:
+        return not self.strings or all(payload.startswith(raw, at) for at, raw in self.strings)
+
+
+def _walk(payload: bytes, version: Version, keep: bool, trace: CursorTrace | None = None) -> tuple:
     """Every section in wire order, checked; ``keep=False`` leaves all but the bodies empty."""
     if version < (3, 0):
         raise MalformedDatagram(f"natnet: NatNet {version} frames are not supported (need >= 3.0)")
     sized = has_section_sizes(version)
-    cur = Cursor(payload)
+    cur = Cursor(payload, trace=trace)
     (frame_number,) = cur.take(I32)
     marker_sets = _section(cur, sized, "marker set", 5, _marker_sets, keep)
     unlabeled = _section(cur, sized, "unlabeled marker", VEC3.size, _points, keep)
     rows = _section(cur, sized, "rigid body", _RIGID_BODY.size, _rigid_body_rows, keep)
     skeletons = _section(cur, sized, "skeleton", 8, _skeletons, keep)
-    if sized:  # assets are not used: skipped by their size
-        _, assets_size = cur.take(_ASSETS)
-        cur.skip(assets_size)
+    if sized:  # assets are not used: skipped by their size (the count is not even checked)
+        cur.take(I32)
+        cur.pos = cur.section_end()
     labeled = _section(cur, sized, "labeled marker", _LABELED_MARKER.size, _labeled_markers, keep)
     plates = _section(cur, sized, "force plate", 8, _analog, keep)
     devices = _section(cur, sized, "device", 8, _analog, keep)
@@ -200,6 +249,8 @@ def _points(cur: Cursor, n: int, keep: bool) -> tuple[Vec3, ...]:
 
 
 def _rigid_body_rows(cur: Cursor, n: int, _keep: bool) -> tuple[RawRigidBody, ...]:
+    if cur.trace is not None:
+        cur.trace.mark = cur.pos  # where FrameReader finds the rows next time
     return tuple(cur.take_many(_RIGID_BODY, n))  # always kept: the one section everyone reads
 
 
@@ -219,9 +270,12 @@ def _skeletons(cur: Cursor, n: int, keep: bool) -> tuple[Skeleton, ...]:
 
 
 def _labeled_markers(cur: Cursor, n: int, keep: bool) -> tuple[LabeledMarker, ...]:
+    rows = _rows(cur, _LABELED_MARKER, n, keep)
+    if not keep:
+        return ()
     return tuple(
         LabeledMarker(marker >> 16, marker & 0xFFFF, (x, y, z), size, params, residual)
-        for marker, x, y, z, size, params, residual in _rows(cur, _LABELED_MARKER, n, keep)
+        for marker, x, y, z, size, params, residual in rows
     )
 
 

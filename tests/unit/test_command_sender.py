@@ -86,3 +86,49 @@ async def test_a_refused_command_is_counted_not_raised() -> None:
 async def _until(pred) -> None:  # type: ignore[no-untyped-def]
     while not pred():
         await asyncio.sleep(0)
+
+
+class NowLink:
+    """A link that never waits (like the replay's): it offers send_now."""
+
+    def __init__(self) -> None:
+        self.sent: list[DroneCommand] = []
+
+    def send_now(self, cmd: DroneCommand) -> None:
+        if isinstance(cmd, Land):
+            raise CommandRejected("not flying")
+        self.sent.append(cmd)
+
+    async def send(self, cmd: DroneCommand) -> None:
+        raise AssertionError("a link with send_now is never awaited")
+
+
+async def test_a_link_that_never_waits_gets_each_command_at_submission_in_order() -> None:
+    link = NowLink()
+    reported: list[DroneCommand] = []
+    sender = CommandSender(link, on_sent=reported.append)  # type: ignore[arg-type]
+    sender.start()
+    cmds = [pose(0.0), HoverAt((0.0, 0.0, 1.0)), pose(0.01), EmergencyStop("tilt"), pose(0.02)]
+    for i, cmd in enumerate(cmds):
+        sender.submit(cmd)
+        assert link.sent == cmds[: i + 1] and sender.idle  # no task, no loop turn: already there
+    assert reported == cmds and sender.stats.sent == 5 and sender.stats.poses_superseded == 0
+    sender.submit(Land(2.0))
+    assert sender.stats.failed == 1 and "not flying" in sender.stats.last_error
+    await sender.flush()
+    await sender.stop()
+
+
+async def test_idle_only_once_a_slow_link_took_everything() -> None:
+    link = SlowLink()
+    link.gate.clear()
+    sender = CommandSender(link)  # type: ignore[arg-type]
+    sender.start()
+    assert sender.idle
+    sender.submit(HoverAt((0.0, 0.0, 1.0)))
+    sender.submit(pose(0.0))
+    assert not sender.idle
+    link.gate.set()
+    await sender.flush()
+    assert sender.idle and len(link.sent) == 2
+    await sender.stop()

@@ -145,3 +145,33 @@ def test_fusion_keeps_one_tracker_per_body_in_first_seen_order() -> None:
     assert fusion.get("nobody") is None
     approx_vec(fusion.get("drone").velocity_mps, (1.0, 0.0, 0.0))
     assert fusion.rejected() == 1
+
+
+def reference_velocity(samples: list[tuple[float, tuple[float, float, float]]]) -> tuple[float, ...]:
+    """The least-squares slope as first written (recordings replay against these exact bits)."""
+    n = len(samples)
+    t_mean = sum(t for t, _ in samples) / n
+    dts = [t - t_mean for t, _ in samples]
+    denom = sum(dt * dt for dt in dts)
+    out = []
+    for axis in range(3):
+        mean = sum(p[axis] for _, p in samples) / n
+        out.append(sum(dt * (p[axis] - mean) for dt, (_, p) in zip(dts, samples)) / denom)
+    return tuple(out)
+
+
+def test_velocity_is_bit_for_bit_the_reference_fit_and_read_whenever() -> None:
+    rng = random.Random(11)
+    tracker = BodyTracker(window_s=0.05)
+    fed: list[tuple[float, tuple[float, float, float]]] = []
+    t = 100.0  # far from 0: the fit must stay centred
+    for k in range(400):
+        t += rng.choice((0.008, 0.0083, 0.01, 0.02, 0.03))  # jitter and dropped frames
+        p = (rng.gauss(1.0, 0.2), rng.gauss(-0.5, 0.2), rng.gauss(1.4, 0.01))
+        assert tracker.update(t, Pose(p))
+        fed.append((t, p))
+        if k % 3 != 1:  # read on some samples only: the fit is made when asked, from the same window
+            continue
+        recent = [s for s in fed if s[0] >= t - 0.05]
+        recent = recent if len(recent) >= 2 else fed[-2:]
+        assert tracker.velocity_mps == reference_velocity(recent)
