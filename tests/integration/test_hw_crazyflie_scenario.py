@@ -9,20 +9,16 @@ what the core did; times are compared with the daemon's own clock, never with a 
 
 from __future__ import annotations
 
-import asyncio
 import contextlib
 from collections.abc import AsyncIterator, Sequence
-from dataclasses import dataclass, field
 
 import pytest
 
-from slingdrone_server.config import SlingDroneConfig, replace
 from slingdrone_server.core.geometry import norm, sub
 from slingdrone_server.core.slingshot_flight import NEAR_M  # the core's "at p_des"
 from slingdrone_server.core.slingshot_modes import STALE_LAND_FACTOR
 from slingdrone_server.core.snapshot import Mode
 from slingdrone_server.core.vehicle import (
-    DroneCommand,
     EmergencyStop,
     ExternalPose,
     FlightPlan,
@@ -31,93 +27,28 @@ from slingdrone_server.core.vehicle import (
     Land,
     TakeOff,
 )
-from slingdrone_server.daemon import Daemon
-from slingdrone_server.daemon_sim import SimMaster
-from slingdrone_server.drones.crazyflie import CrazyflieLink, make_link
-from slingdrone_server.mocap.receiver import UdpMocapReceiver, open_receiver
 from slingdrone_server.sim.loop import SimWorld
 from tests.peers import crtp_codec as c
-from tests.peers.crtp_peer import CrtpPeer, ReceivedPacket, start_peer
+from tests.peers.crtp_peer import ReceivedPacket, start_peer
 from tests.peers.crtp_testing import is_hl
 from tests.peers.crtp_vehicle import plan_end_m
-from tests.peers.scenario_watch import WAIT_S, ModeWatch
+from tests.peers.scenario_watch import WAIT_S
+from tests.peers.hw_stack import HwStack, grab_config, hw_stack
 from tests.peers.sim_vehicle import SimVehicle
 
 SEED = 4  # grab scenario: the first throw is released at 8.1 s and delivered by 15.2 s
 FLIGHT_MODES = ("TAKEOFF", "HOVER", "SLINGSHOT", "RELEASED", "PROJECTILE", "SEARCH", "RETURN", "DELIVER")
 
 
-@dataclass(slots=True)
-class HwStack:
-    sim: SimWorld
-    vehicle: SimVehicle
-    peer: CrtpPeer
-    link: CrazyflieLink
-    daemon: Daemon
-    master: SimMaster
-    watch: ModeWatch
-    sent: list[tuple[float, DroneCommand]]
-    stop: asyncio.Event = field(default_factory=asyncio.Event)
-    run: asyncio.Task[None] | None = None
-
-    async def halt(self) -> None:
-        """Stop the master and let the daemon hand the link what it still had."""
-        self.stop.set()
-        if self.run is not None:
-            await self.run
-        await self.daemon.sender.flush()
-
-
-def grab_config() -> SlingDroneConfig:
-    cfg = SlingDroneConfig()
-    for key, value in {"sim.scenario": "grab", "sim.seed": SEED, "mocap.port": 0,
-                       "drone.link": "crazyflie"}.items():
-        cfg = replace(cfg, key, value)
-    return cfg
-
-
 @contextlib.asynccontextmanager
-async def hw_stack() -> AsyncIterator[HwStack]:
+async def crazyflie_stack() -> AsyncIterator[HwStack]:
     """Sim inside the CRTP peer, CrazyflieLink to it, daemon, Vicon receiver, paced master running."""
-    cfg = grab_config()
+    cfg = grab_config(**{"sim.seed": SEED, "drone.link": "crazyflie"})
     sim = SimWorld(cfg)
     vehicle = SimVehicle(sim)
     peer = await start_peer(provider=vehicle, sink=vehicle)
-    master: SimMaster | None = None
-
-    def now() -> float:
-        return master.now() if master is not None else 0.0
-
-    link = make_link(cfg, uri=peer.uri, now=now)
-    receiver: UdpMocapReceiver | None = None
-    stack: HwStack | None = None
-    try:
-        await link.connect()
-        watch = ModeWatch(sim, lambda: len(peer.packets))
-        stack_sent: list[tuple[float, DroneCommand]] = []
-        daemon = Daemon(cfg, link, [watch], now=now, on_command=lambda t, cmd: stack_sent.append((t, cmd)))
-        receiver = await open_receiver(cfg.mocap, now=now, queue_size=0, on_frame=daemon.on_mocap_frame,
-                                       on_datagram=lambda t, s, d: _forward(master, t, s, d))
-        master = SimMaster(sim, daemon, link, receiver.port, 1.0, push_telemetry=False, wall_clock=True)
-        await daemon.start()
-        daemon.spawn(daemon.consume_telemetry(), "telemetry")
-        stack = HwStack(sim, vehicle, peer, link, daemon, master, watch, stack_sent)
-        stack.run = asyncio.get_running_loop().create_task(master.run(None, stack.stop))
+    async with hw_stack(cfg, sim, vehicle, peer, lambda: len(peer.packets)) as stack:
         yield stack
-    finally:
-        if stack is not None:
-            await stack.halt()
-        if receiver is not None:
-            await receiver.close()
-        if master is not None:
-            await master.daemon.stop()
-        await link.close()
-        await peer.close()
-
-
-def _forward(master: SimMaster | None, t_s: float, sender: str, data: bytes) -> None:
-    assert master is not None
-    master.on_datagram(t_s, sender, data)
 
 
 # ----- reading the peer's packets -----
@@ -181,7 +112,7 @@ def flown(stack: HwStack) -> list[tuple[float, FlyTrajectory]]:
 # ----- the scenario -----
 
 async def test_grab_scenario_flies_through_cflib_and_the_crtp_peer() -> None:
-    async with hw_stack() as stack:
+    async with crazyflie_stack() as stack:
         deliver = await stack.watch.reach(Mode.DELIVER)
         taken = await stack.watch.reach(Mode.HOVER, since=stack.watch.marks.index(deliver))
         await stack.halt()
@@ -236,7 +167,7 @@ async def test_grab_scenario_flies_through_cflib_and_the_crtp_peer() -> None:
 # ----- faults -----
 
 async def test_silent_peer_holds_then_lands_by_the_stale_telemetry_rule() -> None:
-    async with hw_stack() as stack:
+    async with crazyflie_stack() as stack:
         watch = stack.watch
         fly = await watch.reach(Mode.PROJECTILE)
         # in flight: silence mid-upload would stall the command lane for the upload's 5 s timeout
@@ -265,7 +196,7 @@ async def test_silent_peer_holds_then_lands_by_the_stale_telemetry_rule() -> Non
 
 
 async def test_mocap_blackout_holds_then_lands_with_the_packets_to_prove_it() -> None:
-    async with hw_stack() as stack:
+    async with crazyflie_stack() as stack:
         watch = stack.watch
         fly = await watch.reach(Mode.PROJECTILE)
         stack.master.mocap_paused = True
@@ -292,7 +223,7 @@ async def test_mocap_blackout_holds_then_lands_with_the_packets_to_prove_it() ->
 
 
 async def test_seventy_degree_roll_in_telemetry_is_an_estop_packet_with_no_hl_after() -> None:
-    async with hw_stack() as stack:
+    async with crazyflie_stack() as stack:
         watch = stack.watch
         await watch.reach(Mode.HOVER)
         stack.peer.roll_override_deg = 70.0

@@ -14,27 +14,22 @@ import asyncio
 import contextlib
 import math
 from collections.abc import AsyncIterator, Awaitable, Sequence
-from dataclasses import dataclass, field
 from typing import TypeVar
 
 import numpy as np
 import pytest
 from pymavlink.dialects.v20 import ardupilotmega as mav2
 
-from slingdrone_server.config import SlingDroneConfig, replace
 from slingdrone_server.core.flightplan import evaluate
 from slingdrone_server.core.geometry import norm, sub
 from slingdrone_server.core.snapshot import Mode
 from slingdrone_server.core.vehicle import (
-    DroneCommand, EmergencyStop, ExternalPose, FlyTrajectory, Grip, HoverAt, Land, TakeOff,
+    EmergencyStop, ExternalPose, FlyTrajectory, Grip, HoverAt, Land, TakeOff,
 )
-from slingdrone_server.daemon import Daemon
-from slingdrone_server.daemon_sim import SimMaster
-from slingdrone_server.drones.mavlink import MavlinkLink, make_link
-from slingdrone_server.mocap.receiver import UdpMocapReceiver, open_receiver
 from slingdrone_server.sim.loop import SimWorld
 from tests.peers.mavlink_peer import MavlinkPeer, Received, ned, world
-from tests.peers.scenario_watch import WAIT_S, Mark, ModeWatch
+from tests.peers.scenario_watch import WAIT_S, Mark
+from tests.peers.hw_stack import HwStack, grab_config, hw_stack
 from tests.peers.sim_vehicle import SimVehicle
 
 SEED = 4  # grab scenario: the first throw is released early (≈ 8 s) and delivered by ≈ 16 s
@@ -51,86 +46,27 @@ ARM, SET_MODE, TAKEOFF_CMD = mav2.MAV_CMD_COMPONENT_ARM_DISARM, mav2.MAV_CMD_DO_
 FORCE_DISARM, COPTER_GUIDED = 21196, 4  # ARM_DISARM param2 "even in flight"; ArduCopter's GUIDED
 
 
-@dataclass(slots=True)
-class HwStack:
-    sim: SimWorld
-    vehicle: SimVehicle
-    peer: MavlinkPeer
-    link: MavlinkLink
-    daemon: Daemon
-    master: SimMaster
-    watch: ModeWatch
-    sent: list[tuple[float, DroneCommand]]
-    stop: asyncio.Event = field(default_factory=asyncio.Event)
-    run: asyncio.Task[None] | None = None
-
-    async def halt(self) -> None:
-        """Stop the master and let the daemon hand the link what it still had."""
-        self.stop.set()
-        if self.run is not None:
-            await self.run
-        await self.daemon.sender.flush()
-
-    def after(self, mark: Mark, kind: str | None = None) -> list[Received]:
-        return [m for m in self.peer.received[mark.n_packets:] if kind is None or m.type == kind]
-
-
-def grab_config() -> SlingDroneConfig:
-    cfg = SlingDroneConfig()
-    settings = {"sim.scenario": "grab", "sim.seed": SEED, "mocap.port": 0, "drone.link": "mavlink",
-                "drone.link_timeout_s": 2.5}  # configs/mavlink.toml's: one lost 1 Hz HEARTBEAT tolerated
-    for key, value in settings.items():
-        cfg = replace(cfg, key, value)
-    return cfg
+def after(stack: HwStack, mark: Mark, kind: str | None = None) -> list[Received]:
+    """What the peer received since ``mark``'s tick (of one message type, if given)."""
+    return [m for m in stack.peer.received[mark.n_packets:] if kind is None or m.type == kind]
 
 
 @contextlib.asynccontextmanager
-async def hw_stack() -> AsyncIterator[HwStack]:
+async def mavlink_stack() -> AsyncIterator[HwStack]:
     """Sim inside the MAVLink peer, MavlinkLink to it, daemon, Vicon receiver, paced master running."""
-    cfg = grab_config()
+    # link_timeout_s as in configs/mavlink.toml: one lost 1 Hz HEARTBEAT is tolerated
+    cfg = grab_config(**{"sim.seed": SEED, "drone.link": "mavlink", "drone.link_timeout_s": 2.5})
     sim = SimWorld(cfg)
     vehicle = SimVehicle(sim)
     peer = MavlinkPeer(vehicle, vehicle, autopilot="ardupilot")
     await peer.start()
-    master: SimMaster | None = None
-
-    def now() -> float:
-        return master.now() if master is not None else 0.0
-
-    link = make_link(cfg, uri=peer.uri, now=now)
-    receiver: UdpMocapReceiver | None = None
-    stack: HwStack | None = None
-    try:
-        await link.connect()
-        watch = ModeWatch(sim, lambda: len(peer.received))
-        sent: list[tuple[float, DroneCommand]] = []
-        daemon = Daemon(cfg, link, [watch], now=now, on_command=lambda t, cmd: sent.append((t, cmd)))
-        receiver = await open_receiver(cfg.mocap, now=now, queue_size=0, on_frame=daemon.on_mocap_frame,
-                                       on_datagram=lambda t, s, d: _forward(master, t, s, d))
-        master = SimMaster(sim, daemon, link, receiver.port, 1.0, push_telemetry=False, wall_clock=True)
-        await daemon.start()
-        daemon.spawn(daemon.consume_telemetry(), "telemetry")
-        stack = HwStack(sim, vehicle, peer, link, daemon, master, watch, sent)
-        stack.run = asyncio.get_running_loop().create_task(master.run(None, stack.stop))
+    async with hw_stack(cfg, sim, vehicle, peer, lambda: len(peer.received)) as stack:
         yield stack
-    finally:
-        if stack is not None:
-            await stack.halt()
-        if receiver is not None:
-            await receiver.close()
-        if master is not None:
-            await master.daemon.stop()
-        await link.close()
-        await peer.close()
 
 
 async def within(waiting: Awaitable[T]) -> T:
     return await asyncio.wait_for(waiting, WAIT_S)
 
-
-def _forward(master: SimMaster | None, t_s: float, sender: str, data: bytes) -> None:
-    assert master is not None
-    master.on_datagram(t_s, sender, data)
 
 
 # ----- reading the peer's messages -----
@@ -216,7 +152,7 @@ def assert_one_grab_cycle(modes: Sequence[str]) -> None:
 # ----- the scenario -----
 
 async def test_grab_scenario_flies_through_pymavlink_and_the_mavlink_peer() -> None:
-    async with hw_stack() as stack:
+    async with mavlink_stack() as stack:
         deliver = await stack.watch.reach(Mode.DELIVER)
         taken = await stack.watch.reach(Mode.HOVER, since=stack.watch.marks.index(deliver))
         await stack.halt()
@@ -281,7 +217,7 @@ def assert_grip_and_delivery(stack: HwStack, deliver: Mark, taken: Mark) -> None
     grips = stack.peer.commands(mav2.MAV_CMD_DO_GRIPPER)
     assert [int(m.fields["param2"]) for m in grips][:2] == [mav2.GRIPPER_ACTION_GRAB, mav2.GRIPPER_ACTION_RELEASE]
     search = next(m for m in stack.watch.marks if m.transition.to_mode is Mode.SEARCH)
-    assert grips[0] in stack.after(search) and grips[1] in stack.after(taken)
+    assert grips[0] in after(stack, search) and grips[1] in after(stack, taken)
     assert [cmd for _, cmd in stack.vehicle.log.applied if isinstance(cmd, Grip)][0] == Grip(closed=True)
     attempt = stack.sim.user.attempts[-1]
     assert attempt.target is not None and deliver.holding == attempt.target
@@ -293,11 +229,11 @@ def assert_grip_and_delivery(stack: HwStack, deliver: Mark, taken: Mark) -> None
 # ----- faults -----
 
 async def test_silent_peer_holds_then_tries_nav_land_until_the_link_is_lost() -> None:
-    async with hw_stack() as stack:
+    async with mavlink_stack() as stack:
         watch, peer = stack.watch, stack.peer
         fly = await watch.reach(Mode.PROJECTILE)
         await within(peer.wait_until(
-            lambda: [m for m in stack.after(fly, SETPOINT) if m.fields["type_mask"] == MOVING_MASK]))
+            lambda: [m for m in after(stack, fly, SETPOINT) if m.fields["type_mask"] == MOVING_MASK]))
         peer.silent = True  # a dead radio: no HEARTBEAT, no telemetry, nothing executed or ACKed
         hold = await watch.reach(Mode.HOVER, since=watch.marks.index(fly))
         land = await watch.reach(Mode.LANDING, since=watch.marks.index(hold))
@@ -311,14 +247,14 @@ async def test_silent_peer_holds_then_tries_nav_land_until_the_link_is_lost() ->
     # hold: position-only setpoints at where mocap last saw the drone
     assert hold.snapshot.drone is not None
     nav_land = peer.commands(mav2.MAV_CMD_NAV_LAND)
-    assert nav_land and nav_land[0] in stack.after(land)
-    holds = [m for m in stack.after(hold, SETPOINT) if m.t_s < nav_land[0].t_s]
+    assert nav_land and nav_land[0] in after(stack, land)
+    holds = [m for m in after(stack, hold, SETPOINT) if m.t_s < nav_land[0].t_s]
     assert holds and all(m.fields["type_mask"] == HOLD_MASK for m in holds)
     assert all(world(ned_of(m)) == pytest.approx(hold.snapshot.drone.position_m, abs=1e-5) for m in holds)
     # land: NAV_LAND while the link still counted as up (stale telemetry 4 × 0.5 s comes before
     # 2.5 s without HEARTBEAT), resent unanswered until LinkLost ended it: Land never went through
     assert [m.fields["confirmation"] for m in nav_land] == list(range(len(nav_land)))
-    assert [m for m in stack.after(hold, SETPOINT) if m.t_s > nav_land[0].t_s] == []
+    assert [m for m in after(stack, hold, SETPOINT) if m.t_s > nav_land[0].t_s] == []
     assert stack.daemon.stats.link_lost and stack.daemon.sender.stats.failed > 0
     assert not any(isinstance(cmd, Land) for _, cmd in stack.sent)
     # lost: not one mocap frame stamped after the loss was forwarded
@@ -326,7 +262,7 @@ async def test_silent_peer_holds_then_tries_nav_land_until_the_link_is_lost() ->
 
 
 async def test_mocap_blackout_holds_then_lands_with_nav_land() -> None:
-    async with hw_stack() as stack:
+    async with mavlink_stack() as stack:
         watch = stack.watch
         fly = await watch.reach(Mode.PROJECTILE)
         stack.master.mocap_paused = True
@@ -337,7 +273,7 @@ async def test_mocap_blackout_holds_then_lands_with_nav_land() -> None:
     assert land.transition.reason.startswith("mocap stale") and "landing" in land.transition.reason
     # hold = position setpoints at the last mocap position, then NAV_LAND, then no setpoints
     assert hold.snapshot.drone is not None
-    before_land = [m for m in stack.after(hold, SETPOINT) if m.t_s < nav_land[0].t_s]
+    before_land = [m for m in after(stack, hold, SETPOINT) if m.t_s < nav_land[0].t_s]
     # The 50 Hz trajectory stream may still put out a sample or two between the hold tick and
     # the link taking the HoverAt from the command queue; from the first hold on, only holds.
     first_hold = next(i for i, m in enumerate(before_land) if m.fields["type_mask"] == HOLD_MASK)
@@ -346,14 +282,14 @@ async def test_mocap_blackout_holds_then_lands_with_nav_land() -> None:
     assert all(m.fields["type_mask"] == HOLD_MASK for m in setpoints_held)
     assert all(world(ned_of(m)) == pytest.approx(hold.snapshot.drone.position_m, abs=1e-5)
                for m in setpoints_held)
-    assert [m for m in stack.after(hold, SETPOINT) if m.t_s > nav_land[0].t_s] == []
-    assert len(nav_land) == 1 and not stack.after(hold, POSE)  # no mocap, no vision pose
+    assert [m for m in after(stack, hold, SETPOINT) if m.t_s > nav_land[0].t_s] == []
+    assert len(nav_land) == 1 and not after(stack, hold, POSE)  # no mocap, no vision pose
     assert [cmd for _, cmd in stack.vehicle.log.applied if isinstance(cmd, Land)]  # executed
     assert stack.master.stats.datagrams_withheld > 0
 
 
 async def test_seventy_degree_roll_is_a_force_disarm_with_no_setpoint_after() -> None:
-    async with hw_stack() as stack:
+    async with mavlink_stack() as stack:
         watch = stack.watch
         await watch.reach(Mode.HOVER)
         stack.peer.roll_override_deg = 70.0
