@@ -4,6 +4,9 @@ The interpreter joins non-daemon threads (and every ThreadPoolExecutor worker) a
 stuck in a library's lock then keeps pytest from exiting after its summary: CI sees only a
 timeout. After the session this names every such thread with its stack and exits non-zero.
 Idle executor workers are not counted: the exit wakes and ends them.
+
+Hypothesis runs without its 200 ms per-example deadline: on a shared 2-core machine a slow
+example is load, not a failure (the suite never fails on timing).
 """
 
 from __future__ import annotations
@@ -15,6 +18,10 @@ import time
 import traceback
 
 import pytest
+from hypothesis import settings
+
+settings.register_profile("slingdrone", deadline=None)
+settings.load_profile("slingdrone")
 
 GRACE_S = 5.0
 _IDLE_WORKER = ("concurrent/futures/thread.py", "_worker")

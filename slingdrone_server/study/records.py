@@ -13,6 +13,7 @@ from typing import Any
 
 from ..core.geometry import Vec3
 from ..outputs.recorder import schema as rs
+from ..outputs.recorder.json_schemas import schema_document
 
 TOPIC_SESSION = "/study/session"
 TOPIC_TARGET = "/study/target"
@@ -112,8 +113,7 @@ def schema_of(topic: str) -> tuple[str, bytes]:
     """(schema name, JSON Schema bytes) of a study topic, generated from its dataclass."""
     cls = TOPICS[topic]
     name = f"slingdrone.{cls.__name__}"
-    body = {"$schema": rs.JSON_SCHEMA_DRAFT, "title": name, **rs.json_schema(cls)}
-    return name, json.dumps(body, sort_keys=True).encode()
+    return name, schema_document(name, cls)
 
 
 def decode(topic: str, data: bytes) -> Any:

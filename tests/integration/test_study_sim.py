@@ -42,6 +42,11 @@ def cli(*args: str, timeout_s: float = 600) -> subprocess.CompletedProcess[str]:
     return proc
 
 
+# The session fixture is ~50 s of CPU (40 simulated trials, then the report): on a loaded 2-core
+# machine that outgrows the suite's 180 s hang guard; 600 s still catches a hang.
+pytestmark = pytest.mark.timeout(600)
+
+
 @pytest.fixture(scope="module")
 def study(tmp_path_factory: pytest.TempPathFactory) -> dict:
     tmp = tmp_path_factory.mktemp("study")

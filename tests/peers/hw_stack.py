@@ -1,5 +1,6 @@
 """The hardware-scenario stack, protocol-neutral: the simulator inside a protocol peer, the real
-backend link to it, the daemon with its Vicon receiver, and the SimMaster paced at real time.
+backend link to it, the daemon with its Vicon receiver, and the SimMaster paced at real time (or a
+multiple of it).
 
 The test file starts its peer (CRTP or MAVLink) around a :class:`SimVehicle` and hands it in;
 the stack itself is the demo's :class:`SimStack`, on a wall-clock :class:`SimClock`.
@@ -72,10 +73,14 @@ def grab_config(**settings: object) -> SlingDroneConfig:
 @contextlib.asynccontextmanager
 async def hw_stack(
     cfg: SlingDroneConfig, sim: SimWorld, vehicle: SimVehicle, peer: Any,
-    packets_received: Callable[[], int],
+    packets_received: Callable[[], int], speed: float = 1.0,
 ) -> AsyncIterator[HwStack]:
-    """Runs until the block ends; ``peer`` is started (and closed here), speaking ``peer.uri``."""
-    clock = SimClock(1.0, wall_clock=True)
+    """Runs until the block ends; ``peer`` is started (and closed here), speaking ``peer.uri``.
+
+    ``speed`` > 1 runs the vehicle's world (and the daemon's clock) that many times faster than
+    the wall clock, so a fault deep in a flight is reached in seconds; the protocol libraries'
+    own wall-clock timers (cflib's 1 s link timeout, resends) do not scale with it."""
+    clock = SimClock(speed, wall_clock=True)
     link = make_link(cfg.drone.link, cfg, uri=peer.uri, now=clock.now)
     watch, sent = ModeWatch(sim, packets_received), SentCommands()
     stack = SimStack(cfg, sim, clock, link, push_telemetry=False, outputs=[watch], observers=[sent, watch])

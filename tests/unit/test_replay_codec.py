@@ -36,6 +36,7 @@ from slingdrone_server.core.vehicle import (
     Telemetry,
 )
 from slingdrone_server.outputs.recorder import schema as rs
+from slingdrone_server.outputs.recorder.json_schemas import topic_schema
 
 PLAN = FlightPlan(
     pieces=tuple(
@@ -82,13 +83,13 @@ def test_round_trip_is_exact(record: object) -> None:
 @pytest.mark.parametrize("record", RECORDS, ids=lambda r: type(r).__name__)
 def test_encoded_records_validate_against_the_stored_schema(record: object) -> None:
     topic = TOPIC_OF[type(record)]
-    schema = json.loads(rs.topic_schema(topic))
+    schema = json.loads(topic_schema(topic))
     jsonschema.Draft202012Validator.check_schema(schema)
     jsonschema.validate(json.loads(rs.encode_json(record)), schema)
 
 
 def test_schema_rejects_what_the_decoder_rejects() -> None:
-    schema = json.loads(rs.topic_schema(rs.TOPIC_COMMAND))
+    schema = json.loads(topic_schema(rs.TOPIC_COMMAND))
     bad = {"t_s": 1.0, "command": {"type": "HoverAt", "position_m": [0.0, 1.0]}}  # a 2-vector
     with pytest.raises(jsonschema.ValidationError):
         jsonschema.validate(bad, schema)

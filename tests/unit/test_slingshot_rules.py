@@ -6,7 +6,7 @@ import pytest
 
 from slingdrone_server.config import SlingDroneConfig
 from slingdrone_server.core.geometry import Pose
-from slingdrone_server.core.slingshot import rules
+from slingdrone_server.core.slingshot import operator_rules, rules
 from slingdrone_server.core.slingshot.state import CoreState
 from slingdrone_server.core.slingshot.table import (
     TRANSITIONS,
@@ -65,12 +65,12 @@ def test_emergency_stop_enters_estop_once_with_its_reason() -> None:
 
 def test_the_take_off_guard_wants_fresh_mocap_of_the_drone() -> None:
     st = state()
-    assert rules.take_off(st, 0.0) == "takeoff refused: mocap of the drone: never received"
+    assert operator_rules.take_off(st, 0.0) == "takeoff refused: mocap of the drone: never received"
     assert st.mode is Mode.IDLE and st.commands == []
     st.fusion.update(0.0, st.config.mocap.drone_body, Pose((0.0, 0.0, 0.02)))
-    assert rules.take_off(st, 0.01) is None and st.mode is Mode.TAKEOFF
+    assert operator_rules.take_off(st, 0.01) is None and st.mode is Mode.TAKEOFF
     with pytest.raises(IllegalTransition, match="TakeOffRequested in mode TAKEOFF"):
-        rules.take_off(st, 0.02)
+        operator_rules.take_off(st, 0.02)
 
 
 def test_step_in_idle_and_estop_does_nothing() -> None:

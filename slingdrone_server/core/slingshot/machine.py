@@ -26,7 +26,7 @@ from ..requests import (
 )
 from ..snapshot import Mode, Snapshot, Transition
 from ..vehicle import DroneCommand, Telemetry
-from . import rules, view
+from . import operator_rules, rules, view
 from .inputs import finite_time, telemetry_ok, well_formed
 from .state import CoreCounters, CoreState, Options
 
@@ -206,13 +206,13 @@ class SlingshotCore:
         st = self._state
         match req:
             case TakeOffRequest():
-                return rules.take_off(st, t_s)
+                return operator_rules.take_off(st, t_s)
             case LandRequest():
-                rules.land(st, t_s)
+                operator_rules.land(st, t_s)
             case EmergencyStopRequest(source=source):
                 rules.emergency_stop(st, t_s, f"e-stop: by {source}")
             case ResetRequest():
-                rules.reset(st, t_s)
+                operator_rules.reset(st, t_s)
             case SetOptionsRequest():
                 return self._set_options(req)
             case HandPoseInput(pose=pose):

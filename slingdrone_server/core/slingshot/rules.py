@@ -4,8 +4,9 @@
 recorded with its reason, then ``ENTER[new]`` runs. ``step`` is one tick: the safety rules
 (battery, stale inputs, tracking and fence dwells) for every mode, then ``STEP[mode]``. The
 per-sample rules (tilt e-stop, tracking jump and fence, release, launch, attachment) and the
-operator's mode-changing requests (the take-off guard among them) are here too. Rules may raise :class:`IllegalTransition`;
-``SlingshotCore`` turns that into a refusal or a counted internal error.
+e-stop are here too; the operator's other mode-changing requests (the take-off guard among
+them) are in ``operator_rules.py``. Rules may raise :class:`IllegalTransition`; ``SlingshotCore``
+turns that into a refusal or a counted internal error.
 
 Release and launch act on the drone's mocap sample that completes them, not at the next
 30 Hz tick (up to 33 ms later), but only when a tick at that time would act too: inputs
@@ -28,9 +29,7 @@ from ..aim import PLATEAU_M, BallFlight
 from ..geometry import Pose, Quat, Vec3, sub
 from ..mission import FlightTimer
 from ..safety import (
-    battery_low,
     clip_to_geofence,
-    is_stale,
     outside_fence,
     tilt_exceeded,
     wall_excess_m,
@@ -364,38 +363,6 @@ def on_frame_objects(st: CoreState, objects: dict[str, Vec3]) -> None:
     drone = st.drone_pose()
     if drone is not None:
         st.attach.feed(drone.position_m, objects)
-
-
-# ----- operator requests that change the mode -----
-
-def take_off(st: CoreState, t_s: float) -> str | None:
-    """The take-off guard: fresh, level mocap of the drone and a good battery, else a reason."""
-    event = ev.TakeOffRequested("takeoff: requested by operator")
-    next_mode(st.mode, event)  # refuse an impossible request before other checks
-    tracker = st.drone_tracker()
-    pose = st.drone_pose()
-    safety = st.config.safety
-    stale = is_stale(tracker.last_t_s if tracker else None, t_s, safety.mocap_stale_s,
-                     "mocap of the drone")
-    if stale or pose is None:
-        return f"takeoff refused: {stale.reason}"
-    tilted = tilt_exceeded(pose.orientation, safety.tilt_limit_rad)
-    low = battery_low(st.battery_v(), safety.battery_land_v)
-    other_stale = [c for c, _, _ in input_checks(st, t_s)[1:] if c]  # telemetry, clock
-    out = outside_fence(pose.position_m, st.fence, safety.fence_hold_m)
-    why = tilted or low or (other_stale[0] if other_stale else None) or mismatch_check(st, t_s) or out
-    if why:
-        return f"takeoff refused: {why.reason}"
-    fire(st, t_s, event)
-    return None
-
-
-def land(st: CoreState, t_s: float) -> None:
-    fire(st, t_s, ev.LandRequested("land: requested by operator"))
-
-
-def reset(st: CoreState, t_s: float) -> None:
-    fire(st, t_s, ev.ResetRequested("reset by operator"))
 
 
 def emergency_stop(st: CoreState, t_s: float, reason: str) -> None:

@@ -13,7 +13,6 @@ that cannot keep up gets the latest state, never a growing backlog.
 from __future__ import annotations
 
 import hmac
-import json
 from collections import deque
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -38,6 +37,7 @@ from .schema import (
     encode_frame,
     pose_from_wire,
 )
+from .client_frames import check_type, count_field, echoable, parse_frame, subscription_key, topic_of
 from .services import EMERGENCY_STOP, SERVICES, XR_CONFIG, service_request
 
 CLIENT_TOPICS: dict[str, str] = {HAND_POSE: PoseStamped.ros_type, **RELAYED_TYPES,
@@ -99,11 +99,6 @@ class _Subscription:
         self.queue_length = max(1, max(q for _, q in self.by_id.values()))
 
 
-def normalize_type(ros_type: str) -> str:
-    """'geometry_msgs/msg/PoseStamped' (ROS 2) and 'geometry_msgs/PoseStamped' are one type."""
-    return ros_type.replace("/msg/", "/")
-
-
 class FeedSession:
     def __init__(self, *, token: str | None, max_messages_per_s: float, stats: FeedStats,
                  now_s: float, xr_config: XrPageConfig | None = None) -> None:
@@ -144,7 +139,7 @@ class FeedSession:
             return
         msg_id = None
         try:
-            msg = _parse(data)
+            msg = parse_frame(data)
             msg_id = msg.get("id")
             op = msg.get("op")
             handler = self._ops.get(op) if isinstance(op, str) else None
@@ -237,24 +232,24 @@ class FeedSession:
     # --- ops -----------------------------------------------------------------------------
 
     def _subscribe(self, msg: dict[str, Any]) -> None:
-        topic = _topic(msg, SUBSCRIBABLE)
-        _check_type(msg, SUBSCRIBABLE[topic])
-        throttle_ms = _count(msg, "throttle_rate")
-        queue_length = _count(msg, "queue_length")
+        topic = topic_of(msg, SUBSCRIBABLE)
+        check_type(msg, SUBSCRIBABLE[topic])
+        throttle_ms = count_field(msg, "throttle_rate")
+        queue_length = count_field(msg, "queue_length")
         compression = msg.get("compression", "none")
         if compression not in ("none", None):
             self._status("warning", f"compression {compression!r:.20} unsupported: sending JSON")
-        key = _key(msg)  # validate everything before any state changes
+        key = subscription_key(msg)  # validate everything before any state changes
         self._subs.setdefault(topic, _Subscription()).set(key, throttle_ms, queue_length)
         self._topics = frozenset(self._subs)
 
     def _unsubscribe(self, msg: dict[str, Any]) -> None:
-        topic = _topic(msg, SUBSCRIBABLE)
+        topic = topic_of(msg, SUBSCRIBABLE)
         sub = self._subs.get(topic)
         if sub is None:
             return
         if "id" in msg:
-            sub.drop(_key(msg))
+            sub.drop(subscription_key(msg))
         if "id" not in msg or not sub.by_id:
             del self._subs[topic]
             self._outbox.pop(topic, None)
@@ -262,14 +257,14 @@ class FeedSession:
 
     def _advertise(self, msg: dict[str, Any]) -> None:
         """Only checked: like rosbridge, a publish does not need a prior advertise."""
-        topic = _topic(msg, CLIENT_TOPICS)
-        _check_type(msg, CLIENT_TOPICS[topic], required=True)
+        topic = topic_of(msg, CLIENT_TOPICS)
+        check_type(msg, CLIENT_TOPICS[topic], required=True)
 
     def _unadvertise(self, msg: dict[str, Any]) -> None:
-        _topic(msg, CLIENT_TOPICS)
+        topic_of(msg, CLIENT_TOPICS)
 
     def _publish(self, msg: dict[str, Any]) -> None:
-        topic = _topic(msg, CLIENT_TOPICS)
+        topic = topic_of(msg, CLIENT_TOPICS)
         if topic == ALIGNMENT:
             self._relayed.append(alignment_from_wire(msg.get("msg")))
             return
@@ -350,64 +345,7 @@ class FeedSession:
         if level == "error":
             self._stats.errors += 1
         if _LEVELS.index(level) >= self._level:
-            self._send(StatusFrame(level, text, _echoable(msg_id)))
+            self._send(StatusFrame(level, text, echoable(msg_id)))
 
     def _send(self, frame: Frame) -> None:
         self._replies.append(encode_frame(frame))
-
-
-def _parse(data: str | bytes) -> dict[str, Any]:
-    if not isinstance(data, str):
-        raise MalformedFeedMessage("binary frames are not supported: send JSON text")
-    try:
-        msg = json.loads(data, parse_constant=_reject_constant)
-    except (ValueError, RecursionError) as exc:  # JSONDecodeError is a ValueError
-        raise MalformedFeedMessage(f"not valid JSON: {str(exc)[:80]}") from None
-    if not isinstance(msg, dict):
-        raise MalformedFeedMessage(f"a frame must be a JSON object, got {type(msg).__name__}")
-    return msg
-
-
-def _reject_constant(name: str) -> Any:
-    raise ValueError(f"{name} is not JSON")
-
-
-def _echoable(msg_id: Any) -> Any:
-    """Ids are echoed only when they are plain JSON scalars (never a 1 MB nested object)."""
-    if isinstance(msg_id, (str, int, float)) and len(str(msg_id)) <= 256:
-        return msg_id
-    return None
-
-
-def _topic(msg: dict[str, Any], allowed: dict[str, str]) -> str:
-    topic = msg.get("topic")
-    if not isinstance(topic, str):
-        raise MalformedFeedMessage(f"{msg.get('op')} needs a string 'topic'")
-    if topic not in allowed:
-        raise MalformedFeedMessage(f"topic {topic!r:.60} not available; have {', '.join(allowed)}")
-    return topic
-
-
-def _check_type(msg: dict[str, Any], expected: str, required: bool = False) -> None:
-    given = msg.get("type")
-    if given in (None, "") and not required:
-        return
-    if not isinstance(given, str) or normalize_type(given) != expected:
-        raise MalformedFeedMessage(f"{msg['topic']} has type {expected}, not {given!r:.60}")
-
-
-def _count(msg: dict[str, Any], name: str) -> int:
-    value = msg.get(name, 0)
-    if value is None:
-        return 0
-    if isinstance(value, bool) or not isinstance(value, int) or not 0 <= value <= 10**9:
-        raise MalformedFeedMessage(f"{name} must be a non-negative integer")
-    return value
-
-
-def _key(msg: dict[str, Any]) -> str:
-    """Subscriptions are keyed by the client's id (rosbridge semantics), '' when it has none."""
-    msg_id = msg.get("id")
-    if msg_id is not None and not isinstance(msg_id, (str, int)):
-        raise MalformedFeedMessage("id must be a string")
-    return "" if msg_id is None else str(msg_id)

@@ -1,4 +1,4 @@
-"""The feed's one wire schema: ROS-shaped frozen dataclasses and the one codec for all of them.
+"""The feed's one wire schema: ROS-shaped frozen dataclasses (their one codec is in ``codec.py``).
 
 Every JSON object the feed sends is a dataclass from this file turned into JSON by
 :func:`encode_frame`, so a headset (Unity ROS#, roslibjs, roslibpy) sees exactly the ROS 2
@@ -9,16 +9,16 @@ NaN/inf, so non-finite floats go out as ``null`` instead of producing invalid JS
 from __future__ import annotations
 
 import dataclasses
-import json
 import math
-import typing
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass, field
-from enum import Enum
+from dataclasses import dataclass
 from typing import Any, ClassVar
 
 from ...core.geometry import Pose, Quat, Vec3
 from ...errors import MalformedFeedMessage
+from .codec import MAX_INT_LIST, from_wire, omit_none, wire_name
+from .codec import encode_frame as encode_frame  # re-exported: the schema and its one codec
+from .codec import to_wire as to_wire
 
 FRAME_ID = "world"  # every pose is T_world_body, world Z up, metres
 
@@ -36,16 +36,6 @@ STUDY_TARGET = "/slingdrone/study/target"  # the study's open trial (not TARGET:
 STUDY_QUESTIONNAIRE = "/slingdrone/study/questionnaire"
 STUDY_ANSWERS = "/slingdrone/study/answers"  # published by a headset page, handed to the study
 XR_CHILD_FRAME = "xr_local_floor"  # the headset's local-floor space, axes mapped to Z up
-
-
-def _wire(name: str) -> Any:
-    """A field whose JSON key differs from its Python name (``from`` is a keyword)."""
-    return field(metadata={"wire": name})
-
-
-def _omit_none() -> Any:
-    """An optional protocol field that is left out of the JSON when None."""
-    return field(default=None, metadata={"omit_none": True})
 
 
 @dataclass(frozen=True, slots=True)
@@ -128,8 +118,8 @@ class Path:
 class TransitionMsg:
     ros_type: ClassVar[str] = "slingdrone_msgs/Transition"
     stamp: Time
-    from_mode: str = _wire("from")
-    to_mode: str = _wire("to")
+    from_mode: str = wire_name("from")
+    to_mode: str = wire_name("to")
     reason: str = ""
 
 
@@ -293,7 +283,7 @@ RELAYED_TYPES: dict[str, str] = {ALIGNMENT: Alignment.ros_type}
 # Topics the feed publishes from outside the snapshot (the study sets their latest message,
 # ``FeedOutput.set_latched``), offered every tick like the relayed ones.
 LATCHED_TYPES: dict[str, str] = {STUDY_TARGET: StudyTarget.ros_type, STUDY_QUESTIONNAIRE: Questionnaire.ros_type}
-MAX_ANSWERS = 64  # a sheet is 8 ratings: anything much longer is not one
+MAX_ANSWERS = MAX_INT_LIST  # a sheet is 8 ratings: anything much longer is not one
 MAX_SHEET_CHARS = 200
 
 
@@ -325,7 +315,7 @@ class ServiceResponseFrame:
     service: str
     values: Mapping[str, Any] | XrPageConfig
     result: bool
-    id: Any = _omit_none()  # the caller's id, echoed verbatim
+    id: Any = omit_none()  # the caller's id, echoed verbatim
 
 
 @dataclass(frozen=True, slots=True)
@@ -333,92 +323,10 @@ class StatusFrame:
     op: ClassVar[str] = "status"
     level: str
     msg: str
-    id: Any = _omit_none()
+    id: Any = omit_none()
 
 
 Frame = PublishFrame | ServiceResponseFrame | StatusFrame
-
-
-_PLAIN = frozenset({int, str, bool, type(None)})
-_FIELDS: dict[type, tuple[tuple[str, str, bool], ...]] = {}  # class → (name, wire key, omit_none)
-
-
-def _fields(cls: type) -> tuple[tuple[str, str, bool], ...]:
-    """A dataclass's fields as the codec needs them, worked out once per class: walking
-    ``dataclasses.fields`` on every call was half the cost of each feed tick."""
-    plan = _FIELDS.get(cls)
-    if plan is None:
-        plan = _FIELDS[cls] = tuple((f.name, f.metadata.get("wire", f.name), bool(f.metadata.get("omit_none")))
-                                    for f in dataclasses.fields(cls))
-    return plan
-
-
-def to_wire(value: Any) -> Any:
-    """The one codec: dataclass → dict (by field, wire names), tuples → lists, NaN/inf → None."""
-    cls = type(value)
-    if cls in _PLAIN:
-        return value
-    if cls is float:
-        return value if math.isfinite(value) else None
-    if hasattr(cls, "__dataclass_fields__"):
-        out: dict[str, Any] = {}
-        for name, key, omit_none in _fields(cls):
-            item = getattr(value, name)
-            if item is None and omit_none:
-                continue
-            out[key] = to_wire(item)
-        return out
-    if isinstance(value, float):
-        return value if math.isfinite(value) else None
-    if isinstance(value, Enum):
-        return value.value
-    if isinstance(value, (tuple, list)):
-        return [to_wire(v) for v in value]
-    if isinstance(value, Mapping):
-        return {str(k): to_wire(v) for k, v in value.items()}
-    return value
-
-
-def encode_frame(frame: Frame) -> str:
-    """Compact JSON text of one rosbridge frame; ``allow_nan=False`` guards the NaN rule."""
-    body = {"op": frame.op, **to_wire(frame)}
-    return json.dumps(body, allow_nan=False, separators=(",", ":"))
-
-
-def from_wire(cls: type[Any], obj: Any, where: str = "msg") -> Any:
-    """Inverse of :func:`to_wire` for incoming messages: strict types, extra keys ignored."""
-    if not isinstance(obj, dict):
-        raise MalformedFeedMessage(f"{where} must be an object, got {type(obj).__name__}")
-    hints = typing.get_type_hints(cls)
-    values = {}
-    for f in dataclasses.fields(cls):
-        key = f.metadata.get("wire", f.name)
-        if key not in obj:
-            raise MalformedFeedMessage(f"{where}.{key} is missing")
-        values[f.name] = _typed(hints[f.name], obj[key], f"{where}.{key}")
-    return cls(**values)
-
-
-def _typed(hint: Any, value: Any, where: str) -> Any:
-    if dataclasses.is_dataclass(hint):
-        return from_wire(hint, value, where)
-    if hint is float:
-        if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-            raise MalformedFeedMessage(f"{where} must be a finite number, got {value!r:.40}")
-        return float(value)
-    if hint is int:
-        if isinstance(value, bool) or not isinstance(value, int):
-            raise MalformedFeedMessage(f"{where} must be an integer, got {value!r:.40}")
-        return value
-    if hint is str:
-        if not isinstance(value, str):
-            raise MalformedFeedMessage(f"{where} must be a string, got {value!r:.40}")
-        return value
-    if typing.get_origin(hint) is tuple and typing.get_args(hint) == (int, ...):
-        if not isinstance(value, list) or len(value) > MAX_ANSWERS:
-            raise MalformedFeedMessage(f"{where} must be a list of at most {MAX_ANSWERS} integers")
-        return tuple(_typed(int, v, f"{where}[{i}]") for i, v in enumerate(value))
-    raise MalformedFeedMessage(f"{where}: cannot decode {hint}")  # only reached by schema bugs
 
 
 def pose_from_wire(msg: Any) -> Pose:

@@ -16,7 +16,6 @@ Replay does not read these channels (it re-runs the daemon from the raw inputs).
 
 from __future__ import annotations
 
-import json
 from collections.abc import Iterator, Sequence
 from typing import Any
 
@@ -44,6 +43,7 @@ from ...core.snapshot import Mode, Snapshot
 from ..feed.schema import XR_CHILD_FRAME, Alignment, Header, State, Time
 from ..feed.topics import state_message
 from . import schema as rs
+from .json_schemas import schema_document
 
 TOPIC_SCENE = "/foxglove/scene"
 TOPIC_TF = "/foxglove/tf"
@@ -108,8 +108,7 @@ PROTO_CHANNELS: dict[str, Any] = {TOPIC_SCENE: SceneUpdate, TOPIC_TF: FrameTrans
 
 
 def state_schema() -> bytes:
-    body = {"$schema": rs.JSON_SCHEMA_DRAFT, "title": STATE_SCHEMA_NAME, **rs.json_schema(State)}
-    return json.dumps(body, sort_keys=True).encode()
+    return schema_document(STATE_SCHEMA_NAME, State)
 
 
 def timestamp(t_s: float) -> Timestamp:

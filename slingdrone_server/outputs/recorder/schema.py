@@ -57,7 +57,7 @@ TOPIC_TRANSITION = "/daemon/transition"
 TOPIC_SUMMARY = "/daemon/summary"
 
 _DATAGRAM_HEAD = struct.Struct("<dHB")  # t_s, destination port, sender length
-_NON_FINITE = {"nan": math.nan, "inf": math.inf, "-inf": -math.inf}
+NON_FINITE = {"nan": math.nan, "inf": math.inf, "-inf": -math.inf}
 
 
 class MalformedRecord(SlingDroneError):
@@ -133,12 +133,12 @@ Codec = Callable[[Any], Any]
 
 
 @functools.cache
-def _hints(cls: type) -> tuple[tuple[str, Any], ...]:
+def field_hints(cls: type) -> tuple[tuple[str, Any], ...]:
     hints = typing.get_type_hints(cls)
     return tuple((f.name, hints[f.name]) for f in dataclasses.fields(cls))
 
 
-def _union_args(hint: Any) -> tuple[Any, ...] | None:
+def union_args(hint: Any) -> tuple[Any, ...] | None:
     if typing.get_origin(hint) in (typing.Union, types.UnionType):
         return typing.get_args(hint)
     return None
@@ -165,8 +165,8 @@ def _decode_float(v: Any) -> float:
             return float(v)
         except OverflowError:  # an integer beyond any double
             raise MalformedRecord(f"number {v} is out of range") from None
-    if kind is str and v in _NON_FINITE:
-        return _NON_FINITE[v]
+    if kind is str and v in NON_FINITE:
+        return NON_FINITE[v]
     raise MalformedRecord(f"expected a number, got {v!r}")
 
 
@@ -177,7 +177,7 @@ def _identity(v: Any) -> Any:
 @functools.cache
 def encoder(hint: Any) -> Codec:
     """A function turning a value of type ``hint`` into JSON-ready Python data."""
-    args = _union_args(hint)
+    args = union_args(hint)
     if args is not None:
         choices = [a for a in args if a is not type(None)]
         if len(choices) == 1:
@@ -193,7 +193,7 @@ def encoder(hint: Any) -> Codec:
 
         return encode_tagged
     if isinstance(hint, type) and dataclasses.is_dataclass(hint):
-        fields = [(name, encoder(h)) for name, h in _hints(hint)]
+        fields = [(name, encoder(h)) for name, h in field_hints(hint)]
         return lambda v: {name: encode(getattr(v, name)) for name, encode in fields}
     if typing.get_origin(hint) is tuple:
         items = _fixed_items(hint)
@@ -214,7 +214,7 @@ def encoder(hint: Any) -> Codec:
 @functools.cache
 def decoder(hint: Any) -> Codec:
     """Inverse of :func:`encoder`; the function raises MalformedRecord on data that does not fit."""
-    args = _union_args(hint)
+    args = union_args(hint)
     if args is not None:
         return _union_decoder(args)
     if isinstance(hint, type) and dataclasses.is_dataclass(hint):
@@ -260,7 +260,7 @@ def _union_decoder(args: tuple[Any, ...]) -> Codec:
 
 
 def _dataclass_decoder(cls: type) -> Codec:
-    fields = [(name, decoder(h)) for name, h in _hints(cls)]
+    fields = [(name, decoder(h)) for name, h in field_hints(cls)]
 
     def decode_dataclass(v: Any) -> Any:
         if type(v) is not dict:
@@ -316,62 +316,6 @@ def decode_json(topic: str, data: bytes) -> Any:
         raise MalformedRecord(f"{topic}: not JSON: {exc}") from None
     return from_json(JSON_TOPICS[topic], raw)
 
-
-
-# ----- JSON Schema, generated from the same hints -----
-
-_REAL_SCHEMA = {"oneOf": [{"type": "number"}, {"enum": sorted(_NON_FINITE)}]}
-
-
-def json_schema(hint: Any) -> dict[str, Any]:
-    """The JSON Schema (draft 2020-12) of what :func:`to_json` writes for ``hint``."""
-    args = _union_args(hint)
-    if args is not None:
-        choices = [a for a in args if a is not type(None)]
-        if len(choices) == 1:
-            alternatives = [json_schema(choices[0])]
-        else:
-            alternatives = [_tagged_schema(c) for c in choices]
-        if type(None) in args:
-            alternatives.append({"type": "null"})
-        return alternatives[0] if len(alternatives) == 1 else {"oneOf": alternatives}
-    if isinstance(hint, type) and dataclasses.is_dataclass(hint):
-        fields = {f.name: f for f in dataclasses.fields(hint)}
-        required = [n for n, f in fields.items()
-                    if f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING]
-        return {"type": "object", "properties": {n: json_schema(h) for n, h in _hints(hint)},
-                "required": required}
-    if typing.get_origin(hint) is tuple:
-        items = typing.get_args(hint)
-        if len(items) == 2 and items[1] is Ellipsis:
-            return {"type": "array", "items": json_schema(items[0])}
-        return {"type": "array", "prefixItems": [json_schema(h) for h in items],
-                "minItems": len(items), "maxItems": len(items)}
-    return _scalar_schema(hint)
-
-
-def _tagged_schema(cls: type) -> dict[str, Any]:
-    schema = json_schema(cls)
-    schema["properties"] = {"type": {"const": cls.__name__}, **schema["properties"]}
-    schema["required"] = ["type", *schema["required"]]
-    return schema
-
-
-def _scalar_schema(hint: Any) -> dict[str, Any]:
-    if hint is float:
-        return dict(_REAL_SCHEMA)
-    if isinstance(hint, type) and issubclass(hint, Enum):
-        return {"enum": [m.value for m in hint]}
-    names = {int: "integer", bool: "boolean", str: "string"}
-    if hint in names:
-        return {"type": names[hint]}
-    raise MalformedRecord(f"no JSON schema for {hint}")
-
-
-def topic_schema(topic: str) -> bytes:
-    cls = JSON_TOPICS[topic]
-    schema = {"$schema": JSON_SCHEMA_DRAFT, "title": f"slingdrone.{cls.__name__}", **json_schema(cls)}
-    return json.dumps(schema, sort_keys=True).encode()
 
 
 # ----- the binary datagram channel -----

@@ -45,6 +45,7 @@ from ...errors import ConfigError
 from ..base import NullObserver
 from ..feed.schema import Alignment
 from . import schema as rs
+from .json_schemas import schema_document, topic_schema
 from .foxglove import (
     PROTO_CHANNELS,
     STATE_SCHEMA_NAME,
@@ -188,7 +189,7 @@ class Recorder(NullObserver):
         )
         for topic in rs.JSON_TOPICS:
             schema_id = writer.register_schema(
-                f"slingdrone.{rs.JSON_TOPICS[topic].__name__}", "jsonschema", rs.topic_schema(topic))
+                f"slingdrone.{rs.JSON_TOPICS[topic].__name__}", "jsonschema", topic_schema(topic))
             self._channels[topic] = writer.register_channel(topic, "json", schema_id)
         for topic, (name, schema, encoding) in self._viewing_channels().items():
             schema_encoding = "jsonschema" if encoding == "json" else encoding
@@ -203,8 +204,8 @@ class Recorder(NullObserver):
         if self._foxglove is not None:
             out = {topic: (*proto_schema(cls), "protobuf") for topic, cls in PROTO_CHANNELS.items()}
             out[TOPIC_STATE] = (STATE_SCHEMA_NAME, state_schema(), "json")
-        align = {"$schema": rs.JSON_SCHEMA_DRAFT, "title": "slingdrone_msgs.Alignment", **rs.json_schema(Alignment)}
-        out[TOPIC_XR_ALIGNMENT] = ("slingdrone_msgs.Alignment", json.dumps(align, sort_keys=True).encode(), "json")
+        align = "slingdrone_msgs.Alignment"
+        out[TOPIC_XR_ALIGNMENT] = (align, schema_document(align, Alignment), "json")
         return {**out, **self._extra_channels}
 
     def _metadata(self) -> dict[str, str]:
