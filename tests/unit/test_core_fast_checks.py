@@ -11,10 +11,9 @@ from slingdrone_server.config import SlingDroneConfig
 from slingdrone_server.core.geometry import Pose, tilt_rad
 from slingdrone_server.core.safety import tilt_exceeded
 from slingdrone_server.core.slingshot.inputs import (
-    input_checks,
-    inputs_fresh,
     mismatch_check,
     mismatch_m,
+    stale_inputs,
     telemetry_ok,
     well_formed,
 )
@@ -89,8 +88,9 @@ def test_shape_checks_agree_with_isinstance_rules() -> None:
     assert not well_formed((0.0, 0.0, 0.0))
 
 
-def test_fresh_inputs_and_mismatch_agree_with_the_full_checks() -> None:
-    """``inputs_fresh`` is ``no input_checks fires``; ``mismatch_m`` is mismatch_check's verdict."""
+def test_stale_inputs_and_mismatch_agree_with_the_rules_written_out() -> None:
+    """``stale_inputs`` names exactly the inputs older than their limits, each with its
+    sentence and age; ``mismatch_m`` is mismatch_check's verdict without the sentence."""
     rng = random.Random(13)
     config = SlingDroneConfig()
     drone = config.mocap.drone_body
@@ -108,7 +108,16 @@ def test_fresh_inputs_and_mismatch_agree_with_the_full_checks() -> None:
                 st.telemetry_in_t_s = tel_t + 0.1  # newer samples that were not finite
         st.clock_stuck_s = rng.choice([0.0, 0.0, 0.1, 0.3])
         for now in (t_s, t_s + rng.uniform(0.0, 0.6)):
-            assert inputs_fresh(st, now) == (not any(c for c, _, _ in input_checks(st, now)))
+            safety, tracker = config.safety, st.drone_tracker()
+            since_s = st.telemetry_since_s()
+            expected = [name for name, old in (
+                ("mocap", tracker is None or now - tracker.last_t_s > safety.mocap_stale_s),
+                ("telemetry", math.isfinite(since_s) and now - since_s > safety.telemetry_stale_s),
+                ("clock", st.clock_stuck_s > safety.mocap_stale_s)) if old]
+            stale = stale_inputs(st, now)
+            assert [s.source for s in stale] == expected
+            for s in stale:
+                assert s.check and s.check.reason.startswith(s.source) and s.age_s > s.limit_s
             check, measured = mismatch_check(st, now), mismatch_m(st, now)
             assert (check is None) == (measured is None)
             if check is not None and measured is not None:

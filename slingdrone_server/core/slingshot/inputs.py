@@ -7,7 +7,7 @@ well-formed pose passes here and is counted by the fusion tracker.
 from __future__ import annotations
 
 import math
-from typing import TypeGuard
+from typing import NamedTuple, TypeGuard
 
 from ..geometry import Pose, Vec3, norm
 from ..safety import Check, battery_low, is_stale, pose_mismatch
@@ -73,43 +73,43 @@ def telemetry_ok(tel: object, last_t_s: float) -> bool:
     )
 
 
-def input_checks(st: CoreState, t_s: float) -> list[tuple[Check, float, float]]:
-    """(stale check, limit, age) for mocap of the drone, telemetry once it reported (NaN
-    samples only age it), and the clock while its ticks go backwards or NaN (the rules then
-    run at the last good time, at which nothing else can age: this check does)."""
+class StaleInput(NamedTuple):
+    """One input too old to act on: the verdict, its limit, how old it is, and which input."""
+
+    check: Check
+    limit_s: float
+    age_s: float
+    source: str  # "mocap", "telemetry" or "clock"
+
+
+def stale_inputs(st: CoreState, t_s: float) -> list[StaleInput]:
+    """Every input too old at ``t_s`` (empty: all fresh): mocap of the drone, telemetry once
+    it reported (NaN samples only age it), and the clock while its ticks go backwards or NaN
+    (the rules then run at the last good time, at which nothing else can age: this check does).
+
+    Asked on every tick and aiming sample: the ages are compared first and a sentence is
+    built only for an input that is stale.
+    """
     safety = st.config.safety
+    out: list[StaleInput] = []
     tracker = st.drone_tracker()
     last_s = tracker.last_t_s if tracker else None
-    age_s = tracker.age_s(t_s) if tracker else math.inf
-    out = [(is_stale(last_s, t_s, safety.mocap_stale_s, "mocap"), safety.mocap_stale_s, age_s)]
-    since_s = st.telemetry_since_s()
-    if math.isfinite(since_s):  # a link that never reported is not "stale"
+    if last_s is None or not math.isfinite(last_s) or t_s - last_s > safety.mocap_stale_s:
+        age_s = tracker.age_s(t_s) if tracker else math.inf
+        out.append(StaleInput(is_stale(last_s, t_s, safety.mocap_stale_s, "mocap"),
+                              safety.mocap_stale_s, age_s, "mocap"))
+    since_s = st.telemetry_since_s()  # a link that never reported (inf) is not "stale"
+    if math.isfinite(since_s) and t_s - since_s > safety.telemetry_stale_s:
         tel = is_stale(since_s, t_s, safety.telemetry_stale_s, "telemetry")
-        if tel and st.telemetry_in_t_s > st.telemetry_t_s:  # it talks, but not in numbers
+        if st.telemetry_in_t_s > st.telemetry_t_s:  # it talks, but not in numbers
             nan = st.counters.telemetry_nonfinite
             tel = Check(True, f"{tel.reason}, newer samples not finite ({nan} NaN/inf so far)")
-        out.append((tel, safety.telemetry_stale_s, t_s - since_s))
+        out.append(StaleInput(tel, safety.telemetry_stale_s, t_s - since_s, "telemetry"))
     stuck_s = st.clock_stuck_s
-    if stuck_s > 0.0:
-        clock = Check(stuck_s > safety.mocap_stale_s, f"clock stale: {stuck_s:.2f} s of backwards/NaN ticks")
-        out.append((clock, safety.mocap_stale_s, stuck_s))
+    if stuck_s > safety.mocap_stale_s:
+        clock = Check(True, f"clock stale: {stuck_s:.2f} s of backwards/NaN ticks")
+        out.append(StaleInput(clock, safety.mocap_stale_s, stuck_s, "clock"))
     return out
-
-
-def inputs_fresh(st: CoreState, t_s: float) -> bool:
-    """No check of :func:`input_checks` fires: its rules without their sentences, for the
-    questions asked on every tick and aiming sample (the sentences only when one fires)."""
-    safety = st.config.safety
-    tracker = st.drone_tracker()
-    if tracker is None:
-        return False
-    last_s = tracker.last_t_s
-    if not math.isfinite(last_s) or t_s - last_s > safety.mocap_stale_s:
-        return False
-    since_s = st.telemetry_since_s()
-    if math.isfinite(since_s) and t_s - since_s > safety.telemetry_stale_s:
-        return False
-    return not st.clock_stuck_s > safety.mocap_stale_s
 
 
 def battery_low_now(st: CoreState) -> Check | None:

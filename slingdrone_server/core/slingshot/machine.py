@@ -128,7 +128,7 @@ class SlingshotCore:
     def tick(self, t_s: float) -> Snapshot:
         """Run the rules at ``t_s``. A non-finite or backwards time is counted and the rules
         run at the last good tick's time instead (before any good tick: the last snapshot);
-        such ticks for longer than the mocap limit hold, then land (``inputs.input_checks``).
+        such ticks for longer than the mocap limit hold, then land (``inputs.stale_inputs``).
 
         After calling this method, call :meth:`commands_to_send` and send the commands to the
         drone, and call :meth:`transitions` and publish them with the snapshot.

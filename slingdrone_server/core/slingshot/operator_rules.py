@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from ..safety import battery_low, is_stale, outside_fence, tilt_exceeded
 from . import table as ev
-from .inputs import input_checks, mismatch_check
+from .inputs import mismatch_check, stale_inputs
 from .rules import fire
 from .state import CoreState
 from .table import next_mode
@@ -29,7 +29,7 @@ def take_off(st: CoreState, t_s: float) -> str | None:
         return f"takeoff refused: {stale.reason}"
     tilted = tilt_exceeded(pose.orientation, safety.tilt_limit_rad)
     low = battery_low(st.battery_v(), safety.battery_land_v)
-    other_stale = [c for c, _, _ in input_checks(st, t_s)[1:] if c]  # telemetry, clock
+    other_stale = [s.check for s in stale_inputs(st, t_s) if s.source != "mocap"]  # telemetry, clock
     out = outside_fence(pose.position_m, st.fence, safety.fence_hold_m)
     why = tilted or low or (other_stale[0] if other_stale else None) or mismatch_check(st, t_s) or out
     if why:

@@ -39,7 +39,7 @@ from ..trajectory_types import Trajectory
 from . import pull
 from . import table as ev
 from .enter import ENTER, HOLD_WHERE_IT_IS, NEAR_M
-from .inputs import battery_low_now, input_checks, inputs_fresh, mismatch_check, mismatch_m
+from .inputs import battery_low_now, mismatch_check, mismatch_m, stale_inputs
 from .state import CoreState
 from .table import FLYING_MODES, next_mode
 from .view import aim_at
@@ -253,13 +253,11 @@ def _safety_step(st: CoreState, t_s: float) -> bool:
     """Battery, staleness and tracking rules; True when the inputs are too old to act on."""
     if st.mode not in FLYING_MODES and st.mode is not Mode.LANDING:
         return False
-    # Fresh inputs (most ticks): no check fires, none is too old (each limit is > 0).
-    checks = [] if inputs_fresh(st, t_s) else input_checks(st, t_s)
-    stale = [c for c, _, _ in checks if c]
+    stale = stale_inputs(st, t_s)
     if st.mode is Mode.LANDING:
         return bool(stale)
     low = battery_low_now(st)
-    too_long = [c for c, limit_s, age_s in checks if age_s > STALE_LAND_FACTOR * limit_s]
+    too_long = [s.check for s in stale if s.age_s > STALE_LAND_FACTOR * s.limit_s]
     guard = _landing_guard(st, t_s)
     if low:
         fire(st, t_s, ev.AutoLand(f"{low.reason}: landing"))
@@ -268,7 +266,7 @@ def _safety_step(st: CoreState, t_s: float) -> bool:
     elif guard is not None:
         fire(st, t_s, ev.AutoLand(guard))
     elif stale and st.mode in HOLD_WHERE_IT_IS | HOLD_AT_P_DES:
-        fire(st, t_s, ev.InputStale(f"{stale[0].reason}: holding"))
+        fire(st, t_s, ev.InputStale(f"{stale[0].check.reason}: holding"))
     return bool(stale)
 
 
@@ -354,7 +352,7 @@ def _tracking_stop(st: CoreState, t_s: float, position_m: Vec3) -> bool:
 
 def _tick_would_act(st: CoreState, t_s: float) -> bool:
     """A tick at ``t_s`` would run the mode's rule: no input stale, the battery not low."""
-    return inputs_fresh(st, t_s) and battery_low_now(st) is None
+    return not stale_inputs(st, t_s) and battery_low_now(st) is None
 
 
 def on_frame_objects(st: CoreState, objects: dict[str, Vec3]) -> None:
