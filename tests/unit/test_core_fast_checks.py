@@ -25,7 +25,8 @@ def plain_tilted(q: tuple[float, float, float, float], limit_rad: float) -> bool
     """The tilt rule written out: None for an unknown (non-finite or zero) quaternion."""
     if not all(map(math.isfinite, q)):
         return None
-    n = math.sqrt(sum(v * v for v in q))
+    x, y, z, w = q  # summed left to right, as the core does (3.12's sum() is compensated)
+    n = math.sqrt(x * x + y * y + z * z + w * w)
     if n < 1e-9:
         return None
     return tilt_rad(tuple(v / n for v in q)) > limit_rad  # type: ignore[arg-type]
