@@ -1,9 +1,9 @@
 """Reading a recording for a report: one pass over the MCAP file, the channels a report uses.
 
 It keeps the transitions, mocap datagram times (and what the decoder made of them), battery
-and the study channels. The ticks come from the file: the recorder's ``/daemon/summary``
-(written live from the snapshots; study files of earlier versions carry the same fields in
-``/study/state``, read first when present). An older file without either gets its ticks by replaying it through the
+and the study channels. The ticks come from the file: the study's ``/study/state`` or, in any
+other recording, the recorder's ``/daemon/summary`` (the same fields, written live from the
+same snapshots). An older file without either gets its ticks by replaying it through the
 daemon (``recording.replay``: the same core, deterministic), which is slower (a 30-minute
 demo recording reads in ~6 s from its summary, ~34 s by replay) but gives the same numbers.
 A damaged or cut file is read up to the damage (``truncated``); a file that is not one of our
@@ -192,7 +192,7 @@ class _Battery:
     battery_v: float
 
 
-_TOPICS = frozenset({rs.TOPIC_DATAGRAM, rs.TOPIC_TELEMETRY, rs.TOPIC_TRANSITION, rs.TOPIC_SUMMARY, *sr.TOPICS, *sr.LEGACY_TOPICS})
+_TOPICS = frozenset({rs.TOPIC_DATAGRAM, rs.TOPIC_TELEMETRY, rs.TOPIC_TRANSITION, rs.TOPIC_SUMMARY, *sr.TOPICS})
 
 
 def _replay_ticks(rec: Recording, source: McapSource) -> MocapDecoder:

@@ -45,7 +45,7 @@ class TargetRecord:
 
 
 # What the trials and the timeline need of one tick: the recorder's per-tick summary, the same
-# record whether it comes from ``/daemon/summary`` or (older files) the study's ``/study/state``.
+# record whether it comes from ``/daemon/summary`` or the study's ``/study/state``.
 TickSample = rs.TickSummary
 
 
@@ -104,11 +104,9 @@ TOPICS: dict[str, type] = {
     TOPIC_TARGET: TargetRecord,
     TOPIC_TRIAL: TrialRecord,
     TOPIC_ANSWERS: AnswersRecord,
+    TOPIC_STATE: TickSample,
     TOPIC_AIM: AimRecord,
 }
-# Read, no longer written: earlier sessions also wrote every tick to /study/state, the same
-# record as the recorder's /daemon/summary that now serves for both.
-LEGACY_TOPICS: dict[str, type] = {TOPIC_STATE: TickSample}
 
 
 def schema_of(topic: str) -> tuple[str, bytes]:
@@ -124,4 +122,4 @@ def decode(topic: str, data: bytes) -> Any:
         raw = json.loads(data)
     except (UnicodeDecodeError, json.JSONDecodeError) as exc:
         raise rs.MalformedRecord(f"{topic}: not JSON: {exc}") from None
-    return rs.from_json(TOPICS.get(topic) or LEGACY_TOPICS[topic], raw)
+    return rs.from_json(TOPICS[topic], raw)

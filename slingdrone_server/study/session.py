@@ -114,7 +114,8 @@ class StudySession:
             p = self.plan
             self._record(sr.TOPIC_SESSION, sr.SessionRecord(
                 t_s, p.participant, p.mode, p.seed, len(p.targets_m), p.simulated))
-        sample = fx.tick_summary(snapshot)  # the recorder writes the same one (/daemon/summary)
+        sample = fx.tick_summary(snapshot)
+        self._record(sr.TOPIC_STATE, sample)
         if self._tracker.waiting and snapshot.mode is Mode.HOVER and self._next < len(self.plan.targets_m):
             self._show(t_s)
         trial = self._tracker.feed(sample, transitions)

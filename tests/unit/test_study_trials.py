@@ -95,7 +95,5 @@ def test_study_records_round_trip_through_the_recorder_codec() -> None:
     for topic, value in ((sr.TOPIC_TRIAL, trial), (sr.TOPIC_STATE, sample), (sr.TOPIC_ANSWERS, answers)):
         back = sr.decode(topic, rs.encode_json(value))
         assert repr(back) == repr(value)  # NaN latency survives (and NaN != NaN)
-        if topic in sr.TOPICS:  # /study/state is only read (older files), never written
-            name, schema = sr.schema_of(topic)
-            assert json.loads(schema)["title"] == name == f"slingdrone.{type(value).__name__}"
-    assert sr.TOPIC_STATE not in sr.TOPICS
+        name, schema = sr.schema_of(topic)
+        assert json.loads(schema)["title"] == name == f"slingdrone.{type(value).__name__}"
