@@ -11,6 +11,7 @@ output, its exit status, the packets the peer received and the recording (replay
 from __future__ import annotations
 
 import asyncio
+import contextlib
 import itertools
 import json
 import os
@@ -22,6 +23,7 @@ import subprocess
 import sys
 import threading
 import time
+from collections.abc import AsyncIterator
 from pathlib import Path
 
 import pytest
@@ -84,13 +86,17 @@ class Process:
         return [m.groups() for line in self.lines if (m := _TRANSITION.search(line))]
 
 
-def signalled_demo(tmp_path: Path) -> Process:
-    return Process(demo_command("--scenario", "grab", "--seed", "4", "--speed", "2", "--duration", "60", "-v",
+def signalled_demo(tmp_path: Path, speed: str = "4") -> Process:
+    """The grab scenario, paced (a virtual clock: the same modes at any pace) ``speed``× real time."""
+    return Process(demo_command("--scenario", "grab", "--seed", "4", "--speed", speed, "--duration", "60", "-v",
                                 "--record", str(tmp_path / "run.mcap"), "--summary", str(tmp_path / "s.json")))
 
 
-@fault("SIGINT/SIGTERM mid-flight", "sim", "HOVER", "PROJECTILE")
-@pytest.mark.parametrize("sig, mode", [(signal.SIGTERM, "HOVER"), (signal.SIGINT, "PROJECTILE")])
+@fault("SIGINT/SIGTERM mid-flight", "sim", "HOVER", "SLINGSHOT", "PROJECTILE", "SEARCH", "RETURN")
+@pytest.mark.parametrize("sig, mode", [
+    (signal.SIGTERM, "HOVER"), (signal.SIGINT, "SLINGSHOT"), (signal.SIGINT, "PROJECTILE"),
+    (signal.SIGTERM, "SEARCH"), (signal.SIGINT, "RETURN"),
+])
 def test_a_signal_mid_flight_lands_closes_the_recording_and_exits_128_plus_n(
     tmp_path: Path, sig: signal.Signals, mode: str,
 ) -> None:
@@ -119,7 +125,7 @@ def test_a_signal_mid_flight_lands_closes_the_recording_and_exits_128_plus_n(
 
 
 def test_a_second_signal_forces_the_exit_at_once(tmp_path: Path) -> None:
-    demo = signalled_demo(tmp_path)
+    demo = signalled_demo(tmp_path, speed="2")  # the landing outlasts the second signal
     try:
         demo.wait_for(r" -> HOVER: ")
         demo.proc.send_signal(signal.SIGINT)
@@ -179,12 +185,19 @@ async def take_off_through_the_feed(feed_url: str) -> None:
             await asyncio.sleep(0.2)
 
 
-@fault("SIGINT/SIGTERM mid-flight", "mavlink", "HOVER")
-def test_sigterm_makes_serve_land_the_vehicle_close_and_exit_143(tmp_path: Path) -> None:
-    asyncio.run(serve_signalled_in_hover(tmp_path))  # sync: the matrix check reads plain defs
+@fault("SIGINT/SIGTERM mid-flight", "mavlink", "HOVER", "SLINGSHOT", "RETURN")
+@pytest.mark.parametrize("sig, mode", [
+    (signal.SIGTERM, "HOVER"), (signal.SIGINT, "SLINGSHOT"), (signal.SIGTERM, "RETURN"),
+])
+def test_a_signal_makes_serve_land_the_vehicle_close_and_exit_128_plus_n(
+    tmp_path: Path, sig: signal.Signals, mode: str,
+) -> None:
+    asyncio.run(serve_signalled(tmp_path, sig, mode))  # sync: the matrix check reads plain defs
 
 
-async def serve_signalled_in_hover(tmp_path: Path) -> None:
+@contextlib.asynccontextmanager
+async def serving(tmp_path: Path) -> AsyncIterator[tuple[Process, SimWorld, SimVehicle, MavlinkPeer]]:
+    """serve flying the grab scenario's sim inside a MAVLink peer, taken off through the feed."""
     cfg = grab_config(**{"sim.seed": 4, "drone.link": "mavlink", "drone.link_timeout_s": 2.5})
     sim = SimWorld(cfg)
     vehicle = SimVehicle(sim)
@@ -200,26 +213,37 @@ async def serve_signalled_in_hover(tmp_path: Path) -> None:
         mocap = await asyncio.to_thread(serve.wait_for, r"mocap:\s+vicon on [\d.]+:(\d+)")
         flying = asyncio.get_running_loop().create_task(fly_the_sim(sim, int(mocap.group(1))))
         await asyncio.wait_for(take_off_through_the_feed(feed.group(1)), LINE_TIMEOUT_S)
-        await asyncio.to_thread(serve.wait_for, r" TAKEOFF -> HOVER: ")
-        serve.proc.send_signal(signal.SIGTERM)
-        code = await asyncio.to_thread(serve.finish)
+        yield serve, sim, vehicle, peer
     finally:
         serve.kill()
         if flying is not None:
             flying.cancel()
         await peer.close()
+
+
+async def serve_signalled(tmp_path: Path, sig: signal.Signals, mode: str) -> None:
+    """serve flies the grab scenario (real time: serve's clock is the loop's) until ``mode``."""
+    async with serving(tmp_path) as (serve, sim, vehicle, peer):
+        await asyncio.to_thread(serve.wait_for, rf" -> {mode}: ")
+        serve.proc.send_signal(sig)
+        code = await asyncio.to_thread(serve.finish)
     out = "".join(serve.lines)
-    assert code == 143 and "Traceback" not in out, out
+    assert code == 128 + sig and "Traceback" not in out, out
     landing = serve.transitions()[-2:]
-    assert landing[0][:2] == ("HOVER", "LANDING") and landing[0][2].startswith("land: requested"), landing
+    assert landing[0][:2] == (mode, "LANDING") and landing[0][2].startswith("land: requested"), landing
     assert landing[1][:2] == ("LANDING", "IDLE"), landing
-    assert re.search(r"serve stopped \(SIGTERM\): drone landed \(was HOVER, now IDLE\); recording closed: "
-                     r".*serve\.mcap \(\d+ records\); link closed; exit 143", out), out
-    # the vehicle was told to land, over MAVLink, and did: on the floor, disarmed by its autopilot
-    assert len(peer.commands(mav2.MAV_CMD_NAV_LAND)) == 1
+    assert re.search(rf"serve stopped \({sig.name}\): drone landed \(was {mode}, now IDLE\); recording closed: "
+                     rf".*serve\.mcap \(\d+ records\); link closed; exit {128 + sig}", out), out
+    # the vehicle was told to land, over MAVLink, once, and did: on the floor, disarmed by its autopilot;
+    # from the NAV_LAND on, no set-point (the stream of the hold or the plan stopped)
+    nav_land = peer.commands(mav2.MAV_CMD_NAV_LAND)
+    assert len(nav_land) == 1
+    rest = peer.received[peer.received.index(nav_land[0]):]
+    assert [m for m in rest if m.type == "SET_POSITION_TARGET_LOCAL_NED"] == []
     assert [cmd for _, cmd in vehicle.log.applied if isinstance(cmd, Land)]
     assert sim.world.drone_position_m[2] < 0.05
     replayed = (await replay_file(tmp_path / "serve.mcap", ReplayOptions())).summary()
     assert not replayed["source"]["truncated"] and replayed["recording"]["transitions_match"]
     assert [(t["from"], t["to"]) for t in replayed["recording"]["transitions"]][-2:] == [
-        ("HOVER", "LANDING"), ("LANDING", "IDLE")]
+        (mode, "LANDING"), ("LANDING", "IDLE")]
+

@@ -100,8 +100,8 @@ def test_telemetry_loss_holds_then_lands(mode: Mode) -> None:
     assert_landed_without_flying(loop, t0_s, "telemetry stale")
 
 
-@fault("low battery", "sim", "HOVER", "PROJECTILE", "RETURN")
-@pytest.mark.parametrize("mode", (Mode.HOVER, Mode.PROJECTILE, Mode.RETURN), ids=lambda m: m.name)
+@fault("low battery", "sim", "HOVER", "SLINGSHOT", "PROJECTILE", "SEARCH", "RETURN")
+@pytest.mark.parametrize("mode", FLIGHT_MODES, ids=lambda m: m.name)
 def test_low_battery_lands(mode: Mode) -> None:
     loop, t0_s, _ = at_mode(mode)
     loop.telemetry_fault = lambda tel: dataclasses.replace(tel, battery_v=3.0)
@@ -109,8 +109,8 @@ def test_low_battery_lands(mode: Mode) -> None:
     assert_landed_without_flying(loop, t0_s, "battery")
 
 
-@fault("tilt", "sim", "SLINGSHOT", "PROJECTILE", "SEARCH")
-@pytest.mark.parametrize("mode", (Mode.SLINGSHOT, Mode.PROJECTILE, Mode.SEARCH), ids=lambda m: m.name)
+@fault("tilt", "sim", "SLINGSHOT", "PROJECTILE", "SEARCH", "RETURN")
+@pytest.mark.parametrize("mode", (Mode.SLINGSHOT, Mode.PROJECTILE, Mode.SEARCH, Mode.RETURN), ids=lambda m: m.name)
 def test_an_upset_is_an_estop_within_a_few_frames(mode: Mode) -> None:
     loop, t0_s, sent0 = at_mode(mode)
     loop.sim.world.flip(2.0)
@@ -186,14 +186,25 @@ def test_non_finite_telemetry_is_counted_never_fresh_and_lands(mode: Mode) -> No
     assert loop.core.counters.telemetry_nonfinite >= 500
 
 
-@fault("gust toward the fence", "sim", "PROJECTILE")
-def test_a_steady_draft_toward_the_wall_keeps_the_drone_in_the_arena() -> None:
-    loop, t0_s, _ = at_mode(Mode.PROJECTILE)
-    target = loop.core.snapshot.target_m
-    assert target is not None
-    dx, dy = target[0], target[1]
-    n = math.hypot(dx, dy)
-    loop.sim.world.gust.bias_n = (0.02 * dx / n, 0.02 * dy / n, 0.0)  # 6 % of its weight
+def toward_the_wall(loop: Watched) -> tuple[float, float]:
+    """Where a draft hurts most: along the throw when there is a target, else to the nearest wall."""
+    target = loop.core.snapshot.target_m if loop.core.snapshot is not None else None
+    if target is not None:
+        n = math.hypot(target[0], target[1])
+        return target[0] / n, target[1] / n
+    arena = arena_box(loop.config.arena)
+    p = loop.sim.world.drone_position_m
+    gaps = {(-1.0, 0.0): p[0] - arena.min_m[0], (1.0, 0.0): arena.max_m[0] - p[0],
+            (0.0, -1.0): p[1] - arena.min_m[1], (0.0, 1.0): arena.max_m[1] - p[1]}
+    return min(gaps, key=lambda d: gaps[d])
+
+
+@fault("gust toward the fence", "sim", "HOVER", "SLINGSHOT", "PROJECTILE", "SEARCH", "RETURN")
+@pytest.mark.parametrize("mode", FLIGHT_MODES, ids=lambda m: m.name)
+def test_a_steady_draft_toward_the_wall_keeps_the_drone_in_the_arena(mode: Mode) -> None:
+    loop, t0_s, _ = at_mode(mode)
+    dx, dy = toward_the_wall(loop)
+    loop.sim.world.gust.bias_n = (0.02 * dx, 0.02 * dy, 0.0)  # 6 % of its weight
     arena = arena_box(loop.config.arena)
     inside = True
     end_s = t0_s + 8.0

@@ -41,13 +41,14 @@ FLIGHT_MODES = ("TAKEOFF", "HOVER", "SLINGSHOT", "RELEASED", "PROJECTILE", "SEAR
 
 
 @contextlib.asynccontextmanager
-async def crazyflie_stack() -> AsyncIterator[HwStack]:
-    """Sim inside the CRTP peer, CrazyflieLink to it, daemon, Vicon receiver, paced master running."""
+async def crazyflie_stack(speed: float = 1.0) -> AsyncIterator[HwStack]:
+    """Sim inside the CRTP peer, CrazyflieLink to it, daemon, Vicon receiver, paced master running
+    at ``speed`` × the wall clock (see :func:`hw_stack`)."""
     cfg = grab_config(**{"sim.seed": SEED, "drone.link": "crazyflie"})
     sim = SimWorld(cfg)
     vehicle = SimVehicle(sim)
     peer = await start_peer(provider=vehicle, sink=vehicle)
-    async with hw_stack(cfg, sim, vehicle, peer, lambda: len(peer.packets)) as stack:
+    async with hw_stack(cfg, sim, vehicle, peer, lambda: len(peer.packets), speed) as stack:
         yield stack
 
 

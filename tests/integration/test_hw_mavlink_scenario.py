@@ -52,15 +52,16 @@ def after(stack: HwStack, mark: Mark, kind: str | None = None) -> list[Received]
 
 
 @contextlib.asynccontextmanager
-async def mavlink_stack() -> AsyncIterator[HwStack]:
-    """Sim inside the MAVLink peer, MavlinkLink to it, daemon, Vicon receiver, paced master running."""
+async def mavlink_stack(speed: float = 1.0) -> AsyncIterator[HwStack]:
+    """Sim inside the MAVLink peer, MavlinkLink to it, daemon, Vicon receiver, master paced at
+    ``speed`` × wall clock (the peer's and the link's own timers stay wall-clock)."""
     # link_timeout_s as in configs/mavlink.toml: one lost 1 Hz HEARTBEAT is tolerated
     cfg = grab_config(**{"sim.seed": SEED, "drone.link": "mavlink", "drone.link_timeout_s": 2.5})
     sim = SimWorld(cfg)
     vehicle = SimVehicle(sim)
     peer = MavlinkPeer(vehicle, vehicle, autopilot="ardupilot")
     await peer.start()
-    async with hw_stack(cfg, sim, vehicle, peer, lambda: len(peer.received)) as stack:
+    async with hw_stack(cfg, sim, vehicle, peer, lambda: len(peer.received), speed) as stack:
         yield stack
 
 
@@ -248,7 +249,10 @@ async def test_silent_peer_holds_then_tries_nav_land_until_the_link_is_lost() ->
     assert hold.snapshot.drone is not None
     nav_land = peer.commands(mav2.MAV_CMD_NAV_LAND)
     assert nav_land and nav_land[0] in after(stack, land)
-    holds = [m for m in after(stack, hold, SETPOINT) if m.t_s < nav_land[0].t_s]
+    read = [m for m in after(stack, hold, SETPOINT) if m.t_s < nav_land[0].t_s]
+    first_hold_ms = next(m.fields["time_boot_ms"] for m in read if m.fields["type_mask"] == HOLD_MASK)
+    # by their own stamps: a moving set-point the peer read only after the mark was sampled before
+    holds = [m for m in read if m.fields["time_boot_ms"] >= first_hold_ms]
     assert holds and all(m.fields["type_mask"] == HOLD_MASK for m in holds)
     assert all(world(ned_of(m)) == pytest.approx(hold.snapshot.drone.position_m, abs=1e-5) for m in holds)
     # land: NAV_LAND while the link still counted as up (stale telemetry 4 × 0.5 s comes before

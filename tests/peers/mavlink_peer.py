@@ -6,7 +6,8 @@ tenth of those, and a COMMAND_ACK for every COMMAND_LONG (result per command id,
 Every message it receives is recorded (type, fields, arrival ``loop.time()``) so tests assert
 on real packets. Two seams take a simulator later: ``StateProvider.state()`` (world-frame
 Telemetry) feeds the telemetry, and ``CommandSink.on_command()`` gets each packet translated
-back into a world-frame DroneCommand. Fault knobs: ``silent`` (sends nothing: link loss) and
+back into a world-frame DroneCommand. Fault knobs: ``silent`` (sends nothing: link loss),
+``telemetry_silent`` (HEARTBEATs and ACKs go on, no telemetry: a dropped stream) and
 ``roll_override_deg`` (ATTITUDE reports that roll).
 
 The NED ↔ world conversions here are written independently of the link's (matrices through
@@ -135,6 +136,7 @@ class MavlinkPeer:
         self.telemetry_rate_hz = telemetry_rate_hz
         self.heartbeat_rate_hz = heartbeat_rate_hz
         self.silent = False
+        self.telemetry_silent = False
         self.roll_override_deg: float | None = None
         self.command_results: dict[int, int] = {}  # command id → MAV_RESULT (default ACCEPTED)
         self.unanswered: set[int] = set()  # command ids recorded but never ACKed
@@ -262,7 +264,7 @@ class MavlinkPeer:
     async def _telemetry(self) -> None:
         tick = 0
         while True:
-            if not self.silent:
+            if not (self.silent or self.telemetry_silent):
                 self._send_state(self.provider.state(), tick % 10 == 0)
             tick += 1
             await asyncio.sleep(1.0 / self.telemetry_rate_hz)

@@ -9,6 +9,7 @@ trajectory definitions, parameter writes) is not a ``DroneCommand`` and is only 
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 
 from slingdrone_server.core.vehicle import DroneCommand, Telemetry
@@ -36,10 +37,13 @@ class SimVehicle:
         self.sim = sim
         self.log = SimVehicleLog()
         self.battery_override_v: float | None = None  # fault knob: the battery the vehicle reports
+        self.state_fault: Callable[[Telemetry], Telemetry] | None = None  # fault knob: rewrites each report
 
     def state(self) -> Telemetry:
         tel = self.sim.telemetry_now()
-        return tel if self.battery_override_v is None else replace(tel, battery_v=self.battery_override_v)
+        if self.battery_override_v is not None:
+            tel = replace(tel, battery_v=self.battery_override_v)
+        return tel if self.state_fault is None else self.state_fault(tel)
 
     def on_command(self, cmd: object) -> None:
         if not isinstance(cmd, DroneCommand):
