@@ -2,9 +2,10 @@
 
 Data flow: mocap frames and telemetry are fed to the pure core as they arrive (stamped with
 the daemon's clock); ``advance_to(t_s)`` runs every tick due up to ``t_s`` — core.tick →
-commands to the drone link → outputs. In live mode a timer calls ``advance_to(loop.time())``;
-the simulator and replay drive ``advance_to`` from a virtual clock instead, which makes
-headless runs deterministic and faster than real time.
+commands to the drone link → outputs. In live mode a timer calls ``run_live_ticks_to(loop.time())``,
+which after a stall runs only the latest due tick; the simulator and replay drive
+``advance_to`` from a virtual clock instead, which makes headless runs deterministic and
+faster than real time.
 """
 
 from __future__ import annotations
@@ -29,6 +30,11 @@ from .command_sender import CommandSender
 log = logging.getLogger(__name__)
 GROUNDED = (Mode.IDLE, Mode.ESTOP)
 SHUTDOWN_POLL_S = 0.05  # wall time between looks at the mode while a shutdown waits for the landing
+# Live loop: more than this many tick periods behind (0.1 s at 30 Hz) is a stall (process
+# suspended, VM paused, loop starved), not jitter: a loaded 2-core machine wakes the 30 Hz timer
+# up to a period or two late, and 0.1 s is still under the core's 0.25 s mocap-stale limit, so
+# the catch-up ticks below it see the inputs they would have seen on time.
+STALL_PERIODS = 3
 
 
 @dataclass(slots=True)
@@ -36,6 +42,8 @@ class DaemonStats:
     ticks: int = 0
     mocap_frames: int = 0
     telemetry_samples: int = 0
+    ticks_skipped: int = 0  # live loop: ticks due during a stall, not run (only the latest is)
+    stalls: int = 0
     link_lost: bool = False
     transitions: list[Transition] = field(default_factory=list)
 
@@ -62,6 +70,7 @@ class Daemon:
         self._now = now
         self._period_s = 1.0 / config.loop.tick_rate_hz
         self._next_tick_s: float | None = None
+        self._live = False  # ticked by the live loop: a stall skips ticks (run_live_ticks_to)
         self.sender = CommandSender(link, on_sent=self._command_sent)
         self.stats = DaemonStats()
         self.last_snapshot: Snapshot | None = None
@@ -74,10 +83,12 @@ class Daemon:
     # ----- inputs -----
     def on_datagram(self, t_s: float, sender: str, port: int, data: bytes) -> None:
         """A raw mocap datagram, before it is decoded: only observers (the recorder) see it."""
+        self._tick_after_stall(t_s)
         for obs in self.observers:
             obs.on_datagram(t_s, sender, port, data)
 
     def on_mocap_frame(self, frame: MocapFrame) -> None:
+        self._tick_after_stall(frame.t_s)
         self.stats.mocap_frames += 1
         for obs in self.observers:
             obs.on_frame(frame)
@@ -88,6 +99,7 @@ class Daemon:
         self._send_commands()  # a tilt e-stop, a release's launch: fired on the sample, sent now
 
     def on_telemetry(self, tel: Telemetry) -> None:
+        self._tick_after_stall(tel.t_s)
         self.stats.telemetry_samples += 1
         for obs in self.observers:
             obs.on_telemetry(tel)
@@ -119,6 +131,37 @@ class Daemon:
         while self._next_tick_s <= t_s:
             self._tick(self._next_tick_s)
             self._next_tick_s += self._period_s
+
+    def run_live_ticks_to(self, t_s: float) -> None:
+        """The live loop's ticks: after a stall only the latest due tick runs, at ``t_s``.
+
+        The ticks missed while the process was not running had no inputs (the datagrams and the
+        link's data wait in their sockets), so replaying them would run the core's timers on
+        nothing: mocap stale, HOVER → LANDING → IDLE "landed" in a few ms while the drone still
+        flies. Replay and the simulator keep ``run_ticks_to``: every tick, bit for bit.
+        """
+        self._live = True
+        if not self._tick_after_stall(t_s):
+            self.run_ticks_to(t_s)
+
+    def _tick_after_stall(self, t_s: float) -> bool:
+        """Live only: if a stall left ticks due, count them and run one at ``t_s``; True if so.
+
+        Inputs call it too, before they are fed: whichever callback the resumed loop runs first,
+        the one tick sees what the core knew when the stall began (its mocap 5 s old: the rules
+        hold or land as if the ticks had run on time, not on data that sat 5 s in a socket),
+        and a recording holds that tick before the input, so it replays the same.
+        """
+        due_s = self._next_tick_s
+        if not self._live or due_s is None or t_s - due_s <= STALL_PERIODS * self._period_s:
+            return False
+        skipped = int((t_s - due_s) / self._period_s)  # the due ticks are these + the one run
+        self.stats.ticks_skipped += skipped
+        self.stats.stalls += 1
+        log.warning("loop stalled %.2f s (process suspended or starved): %d ticks skipped, one run at %.3f",
+                    t_s - due_s, skipped, t_s)
+        self.tick_at(t_s)
+        return True
 
     def tick_at(self, t_s: float) -> None:
         """Run one tick at exactly ``t_s``: replay reproduces a recording's tick times bit for bit."""
@@ -196,10 +239,10 @@ class Daemon:
             log.error("drone link lost: %s — the core's stale-telemetry rule takes over", exc)
 
     async def tick_forever(self) -> None:
-        """Live mode: tick at the configured rate on the loop's monotonic clock."""
+        """Live mode: tick at the configured rate on the loop's monotonic clock (a stall skips)."""
         loop = asyncio.get_running_loop()
         next_t = loop.time()
         while True:
-            await self.advance_to(self.now())
-            next_t += self._period_s
-            await asyncio.sleep(max(0.0, next_t - loop.time()))
+            self.run_live_ticks_to(self.now())
+            next_t = max(next_t + self._period_s, loop.time())  # after a stall: no burst of wake-ups
+            await asyncio.sleep(next_t - loop.time())

@@ -25,7 +25,7 @@ from slingdrone_server.core.snapshot import Mode
 from slingdrone_server.core.vehicle import EmergencyStop, ExternalPose, FlyTrajectory, GoTo, Grip, HoverAt, Land
 from tests.integration.test_faults_sim import fault, one_frame_jump
 from tests.integration.test_hw_mavlink_scenario import (
-    HOLD_MASK, MOVING_MASK, POSE, SETPOINT, after, commands_long, is_force_disarm, mavlink_stack, ned_of, within,
+    HOLD_MASK, POSE, SETPOINT, after, commands_long, is_force_disarm, mavlink_stack, ned_of, within,
 )
 from tests.peers.hw_stack import HwStack
 from tests.peers.mavlink_peer import world
@@ -187,9 +187,9 @@ async def test_low_battery_lands_with_one_nav_land(mode: Mode) -> None:
 @pytest.mark.parametrize("mode", DEEP, ids=lambda m: m.name)
 async def test_a_silent_peer_holds_tries_nav_land_and_the_link_is_lost(mode: Mode) -> None:
     """Nothing answers: hold, NAV_LAND resent unanswered until the HEARTBEAT watchdog (wall
-    clock: SPEED × 2.5 s on the daemon's) declares the link lost. With the gripper closed
-    (SEARCH, RETURN after a pick) the hold's gripper-open COMMAND_LONG waits for its ACK first (3 × 0.5 s),
-    and the Land supersedes the HoverAt queued behind it: no hold reaches the vehicle."""
+    clock: SPEED × 2.5 s on the daemon's) declares the link lost. The hold goes out first; with
+    the gripper closed (SEARCH, RETURN after a pick) it stays closed: no DO_GRIPPER release (a
+    COMMAND_LONG that would wait 3 × 0.5 s for an ACK) before the land, no object dropped mid-air."""
     async with stack_in(mode) as (stack, fault_s):
         if mode is not Mode.SLINGSHOT:  # the entry's own Grip answered before the silence
             await within(stack.peer.wait_until(lambda: [c for _, c in stack.vehicle.log.applied if c == Grip(True)]))
@@ -202,16 +202,12 @@ async def test_a_silent_peer_holds_tries_nav_land_and_the_link_is_lost(mode: Mod
     assert hold.transition.from_mode is mode and land.transition.reason.startswith("telemetry stale")
     nav_land = stack.peer.commands(NAV_LAND)
     assert nav_land and nav_land[0] in after(stack, land)
-    grips = [c for s, c in stack.sent if isinstance(c, Grip) and s <= hold.transition.t_s]
-    if not (grips and grips[-1].closed):  # aiming, or a search that picked nothing
-        assert_held(stack, hold, mode, nav_land[0].t_s)
-    else:
-        release = [m for m in commands_long(after(stack, hold)) if m.t_s < nav_land[0].t_s]
-        assert [(m.fields["command"], int(m.fields["param2"])) for m in release] == [
-            (mav2.MAV_CMD_DO_GRIPPER, mav2.GRIPPER_ACTION_RELEASE)] * 3
-        before_land = [m for m in after(stack, hold, SETPOINT) if m.t_s < nav_land[0].t_s]
-        assert before_land and all(m.fields["type_mask"] == MOVING_MASK for m in before_land)  # not held
-        assert stack.daemon.sender.stats.motion_superseded >= 1
+    assert_held(stack, hold, mode, nav_land[0].t_s)
+    grips = [c for s, c in stack.sent if isinstance(c, Grip) and s <= nav_land[0].t_s]
+    if mode is not Mode.SLINGSHOT:
+        assert grips and grips[-1].closed  # SEARCH closed it; the hold did not open it
+    assert not [m for m in commands_long(after(stack, hold))
+                if m.fields["command"] == mav2.MAV_CMD_DO_GRIPPER and m.t_s < nav_land[0].t_s]
     # every NAV_LAND try went unanswered, resent with confirmation + 1 (each Land: up to 3 tries)
     confirmations = [m.fields["confirmation"] for m in nav_land]
     assert confirmations[0] == 0 and all(b in (a + 1, 0) for a, b in zip(confirmations, confirmations[1:]))

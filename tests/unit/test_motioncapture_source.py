@@ -131,7 +131,8 @@ async def test_a_busy_loop_gets_only_the_newest_frame_and_the_rest_are_counted()
     gaps = [b - a for a, b in zip(numbers, numbers[1:])]
     assert max(gaps) >= 6  # one hand-over after the busy spell carried the newest frame only
     stats = source.stats
-    assert stats.queue_overflow == sum(g - 1 for g in gaps)  # each overwritten frame is counted
+    # each overwritten frame is counted, also those before the first hand-over (a slow start)
+    assert stats.queue_overflow == numbers[0] - 1 + sum(g - 1 for g in gaps)
     assert stats.frames == numbers[-1] and stats.datagrams == stats.frames + stats.dropped
 
 

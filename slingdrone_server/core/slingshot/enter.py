@@ -39,13 +39,17 @@ def _enter_takeoff(st: CoreState, _old: Mode, _t_s: float, _event: ev.Event) -> 
 
 
 def _enter_hover(st: CoreState, old: Mode, _t_s: float, event: ev.Event) -> None:
+    """The hold goes out first (a gripper command waits for its ACK on some links). A hold in
+    flight keeps the gripper as it is: a carried object is not dropped mid-air."""
     hold_m = st.p_des
-    if isinstance(event, ev.InputStale) and old in HOLD_WHERE_IT_IS:
+    in_flight = isinstance(event, ev.InputStale) and old in HOLD_WHERE_IT_IS
+    if in_flight:
         hold_m = st.current_position()
     st.off_spot = norm(sub(hold_m, st.p_des)) > NEAR_M
     pull.reset_hover(st)
-    st.open_gripper()
     st.send(HoverAt(hold_m))
+    if not in_flight:
+        st.open_gripper()
 
 
 def _enter_slingshot(st: CoreState, _old: Mode, t_s: float, _event: ev.Event) -> None:

@@ -15,6 +15,7 @@ from __future__ import annotations
 import logging
 import os
 from collections.abc import Mapping
+from typing import Any
 from pathlib import Path
 
 from ...errors import LinkError
@@ -90,3 +91,16 @@ def connect_failed(uri: str, msg: str) -> LinkError:
             "simulated Crazyflie)"
         )
     return LinkError(text)
+
+
+def send_emergency_stop(cf: Any) -> bool:
+    """The supervisor's e-stop (older cflib: the localization one); False when cflib already
+    dropped the link (it would discard the packet silently). ``cf`` is a cflib ``Crazyflie``."""
+    if cf.link is None:
+        return False
+    supervisor = getattr(cf, "supervisor", None)  # older cflib has no supervisor
+    if supervisor is not None:
+        supervisor.send_emergency_stop()  # falls back to localization for protocol < 12
+    else:
+        cf.loc.send_emergency_stop()
+    return True

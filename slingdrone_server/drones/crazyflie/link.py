@@ -13,7 +13,8 @@ Decisions:
   motion command or the link's loss comes; after an e-stop nothing but poses goes out until
   the next TakeOff (``checks.EstopLatch`` on the loop, the bridge's gate on the worker thread).
 - Link loss: cflib's ``connection_lost`` (radio/usb, or an ICMP-refused UDP peer), or no
-  telemetry for ``link_timeout_s`` (cflib's UDP driver never notices a silent peer).
+  telemetry for ``link_timeout_s`` (cflib's UDP driver never notices a silent peer; a timeout
+  run far past its deadline is a suspended process, not silence: ``drones/watchdog.py``).
 """
 
 from __future__ import annotations
@@ -44,6 +45,7 @@ from ...errors import CommandRejected, ConfigError, LinkError, LinkLost
 from ...newest_queue import NewestQueue
 from ..base import link_settings
 from ..checks import EstopLatch, check_trajectory
+from ..watchdog import SilenceWatch
 from . import cflib_edge
 from .bridge import Bridge, settle
 from .cflib_guards import guard_memory
@@ -85,6 +87,7 @@ class CrazyflieLinkStats:
     late_callbacks: int = 0  # cflib called back after the loop closed
     stray_mem_acks: int = 0  # memory write acks with no write pending (cflib_guards), dropped
     close_timeouts: int = 0  # close_link did not return in CLOSE_TIMEOUT_S: cflib's threads abandoned
+    watchdog_overslept: int = 0  # the telemetry timeout ran late (process suspended): waited again
 
 
 @dataclass(frozen=True, slots=True)
@@ -133,6 +136,7 @@ class CrazyflieLink:
         self._hover_target: tuple[Vec3, float] | None = None
         self._upload_lock = asyncio.Lock()
         self._latch = EstopLatch()
+        self._silence = SilenceWatch(uri)
         self.stats = CrazyflieLinkStats()
 
     # ----- connect -----
@@ -225,15 +229,21 @@ class CrazyflieLink:
         """Samples as they arrive; raises LinkLost on cflib link loss or ``link_timeout_s`` silence."""
         if self._up is None:
             raise LinkError(f"{self.uri}: telemetry() without a connected link")
+        loop = asyncio.get_running_loop()
         while True:
+            deadline_s = loop.time() + self._link_timeout_s
             try:
-                async with asyncio.timeout(self._link_timeout_s):
+                async with asyncio.timeout_at(deadline_s):
                     tel = await anext(self._queue)
             except TimeoutError:
-                self._fail(LinkLost(f"{self.uri}: no telemetry for {self._link_timeout_s} s"))
+                if self._silence.proven(deadline_s, loop.time()):
+                    self._fail(LinkLost(f"{self.uri}: no telemetry for {self._link_timeout_s} s"))
+                else:
+                    self.stats.watchdog_overslept += 1
                 continue
             except StopAsyncIteration:
                 return
+            self._silence.heard()
             yield tel
 
     # ----- commands -----
@@ -342,7 +352,7 @@ class CrazyflieLink:
             return
         up.upload.interrupt(CommandRejected("trajectory upload interrupted by an emergency stop"))
         try:
-            sent = await up.bridge.stop(partial(_send_emergency_stop, up.cf))
+            sent = await up.bridge.stop(partial(cflib_edge.send_emergency_stop, up.cf))
         except Exception:  # outermost edge of the e-stop path: log, count, never propagate
             log.exception("emergency stop could not be sent to %s", self.uri)
             sent = False
@@ -369,18 +379,6 @@ class CrazyflieLink:
             log.error("%s: cflib did not close the link within %s s; its threads are abandoned "
                       "(daemon threads: the process can still exit)", self.uri, CLOSE_TIMEOUT_S)
         bridge.shutdown()
-
-
-def _send_emergency_stop(cf: Crazyflie) -> bool:
-    """False when cflib already dropped the link (it would discard the packet silently)."""
-    if cf.link is None:
-        return False
-    supervisor = getattr(cf, "supervisor", None)  # older cflib has no supervisor
-    if supervisor is not None:
-        supervisor.send_emergency_stop()  # falls back to localization for protocol < 12
-    else:
-        cf.loc.send_emergency_stop()
-    return True
 
 
 def _settle_started(fut: asyncio.Future[None], ok: bool) -> None:

@@ -4,7 +4,8 @@ No threads: pymavlink's sockets (and pyserial with ``timeout=0``) are non-blocki
 connection's fd is polled by the loop (``loop.add_reader``) and every message is fed to the
 :class:`VehicleView` on the loop thread; sends happen there too. Only opening the connection
 (which can block for tcp:/serial) runs in an executor. The watchdog fires when the vehicle's
-HEARTBEAT has been missing for ``silence_s``.
+HEARTBEAT has been missing for ``silence_s``; when it ran far past its deadline the process
+was not running (``drones/watchdog.py``), so it re-arms once instead.
 """
 
 from __future__ import annotations
@@ -14,6 +15,7 @@ from collections.abc import Callable
 from typing import Any
 
 from ...errors import LinkLost
+from ..watchdog import SilenceWatch
 from . import wire
 from .view import Event, VehicleView
 from .wire import mav2
@@ -41,6 +43,8 @@ class Radio:
         self._on_event = on_event
         self._on_lost = on_lost
         self._watchdog: asyncio.TimerHandle | None = None
+        self._silence = SilenceWatch(uri)
+        self.watchdog_overslept = 0  # the watchdog ran late (process suspended): re-armed, not lost
         self._lost = False  # reported once; reading goes on (the fd must be drained)
         self._closed = False
         self._loop.add_reader(conn.fd, self._on_readable)
@@ -99,11 +103,20 @@ class Radio:
     def _kick_watchdog(self) -> None:
         if self._lost:
             return
+        self._silence.heard()
+        self._arm_watchdog()
+
+    def _arm_watchdog(self) -> None:
         if self._watchdog is not None:
             self._watchdog.cancel()
         self._watchdog = self._loop.call_later(self._silence_s, self._on_silence)
 
     def _on_silence(self) -> None:
+        assert self._watchdog is not None  # the handle that just ran
+        if not self._silence.proven(self._watchdog.when(), self._loop.time()):
+            self.watchdog_overslept += 1
+            self._arm_watchdog()
+            return
         vehicle = self._view.vehicle
         system = f"system {vehicle.system}" if vehicle is not None else "the vehicle"
         self._lose(LinkLost(f"{self._uri}: no HEARTBEAT from {system} for {self._silence_s} s"))
