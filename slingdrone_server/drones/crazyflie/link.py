@@ -136,6 +136,7 @@ class CrazyflieLink:
         self._hover_target: tuple[Vec3, float] | None = None
         self._upload_lock = asyncio.Lock()
         self._latch = EstopLatch()
+        self._motions = 0  # motion commands sent so far
         self._silence = SilenceWatch(uri)
         self.stats = CrazyflieLinkStats()
 
@@ -259,6 +260,7 @@ class CrazyflieLink:
             raise self._lost
         self._latch.admit(cmd)
         if isinstance(cmd, _MOTIONS):
+            self._motions += 1  # a plan still to start after this (``_fly``) is superseded too
             up.upload.interrupt(CommandRejected(f"trajectory upload superseded by {type(cmd).__name__}"))
         hl = up.cf.high_level_commander
         match cmd:
@@ -315,6 +317,7 @@ class CrazyflieLink:
         check_trajectory(cmd)
         pieces = [to_poly4d(p) for p in cmd.plan.pieces]
         hl = up.cf.high_level_commander
+        mine = self._motions
         async with self._upload_lock:
             try:
                 await up.upload.write(pieces)
@@ -322,6 +325,8 @@ class CrazyflieLink:
                 self._fail(exc)
                 raise
             self.stats.uploads += 1
+            if self._motions != mine:  # a newer motion came once the upload was done: its go_to
+                raise CommandRejected("trajectory superseded by a newer motion command: not started")
 
             def define_and_start() -> None:
                 hl.define_trajectory(TRAJECTORY_ID, 0, len(pieces))
