@@ -5,6 +5,10 @@ stuck in a library's lock then keeps pytest from exiting after its summary: CI s
 timeout. After the session this names every such thread with its stack and exits non-zero.
 Idle executor workers are not counted: the exit wakes and ends them.
 
+The files that run longest (real-time flights through protocol peers, browsers, the study
+session) are collected first, so that `pytest -n 2 --dist loadfile` starts them first and the
+two workers end together instead of one waiting out a long file at the end.
+
 Hypothesis runs without its 200 ms per-example deadline: on a shared 2-core machine a slow
 example is load, not a failure (the suite never fails on timing).
 """
@@ -59,3 +63,17 @@ def pytest_unconfigure(config: pytest.Config) -> None:
     sys.stderr.write("\n".join(out) + "\n")
     sys.stderr.flush()
     os._exit(3)
+
+
+LONGEST_FIRST = (  # roughly the slowest first: tens of seconds to minutes each
+    "test_faults_mavlink.py", "test_faults_crazyflie.py", "test_faults_signals.py",
+    "test_study_sim.py", "test_demo_browser.py", "test_hw_mavlink_scenario.py",
+    "test_faults_suspend.py", "test_hw_crazyflie_scenario.py", "test_demo_headless.py",
+    "test_xr_browser.py", "test_sim_loop.py", "test_faults_sim.py",
+)
+
+
+def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
+    rank = {name: i for i, name in enumerate(LONGEST_FIRST)}
+    items.sort(key=lambda item: rank.get(item.path.name, len(rank)))  # stable: file order kept
+
