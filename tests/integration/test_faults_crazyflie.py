@@ -18,7 +18,6 @@ import functools
 import math
 import re
 import signal
-import sys
 from collections.abc import AsyncIterator, Awaitable, Callable
 from pathlib import Path
 
@@ -29,8 +28,7 @@ from slingdrone_server.core.slingshot.rules import STALE_LAND_FACTOR
 from slingdrone_server.core.snapshot import Mode
 from slingdrone_server.core.vehicle import EmergencyStop, ExternalPose, GoTo, Land, Stop, Telemetry
 from slingdrone_server.recording.replay import ReplayOptions, replay_file
-from slingdrone_server.sim.loop import SimWorld
-from tests.integration.test_faults_signals import LINE_TIMEOUT_S, SERVE_TOKEN, Process, fly_the_sim, take_off_through_the_feed
+from tests.integration.test_faults_signals import serving
 from tests.integration.test_faults_sim import fault, one_frame_jump
 from tests.integration.test_hw_crazyflie_scenario import (
     assert_notify_before_every_hl,
@@ -39,10 +37,9 @@ from tests.integration.test_hw_crazyflie_scenario import (
     is_extpos,
 )
 from tests.peers import crtp_codec as c
-from tests.peers.crtp_peer import ReceivedPacket, start_peer
-from tests.peers.hw_stack import HwStack, grab_config
+from tests.peers.crtp_peer import ReceivedPacket
+from tests.peers.hw_stack import HwStack
 from tests.peers.scenario_watch import WAIT_S, Mark
-from tests.peers.sim_vehicle import SimVehicle
 
 SPEED = 2.0  # at 2.5× or 3× a loaded 2-core machine starves the loop: spurious mocap/telemetry-stale holds
 PLAN_MODES = (Mode.PROJECTILE, Mode.SEARCH, Mode.RETURN)  # flying an uploaded plan
@@ -316,16 +313,6 @@ async def test_a_half_metre_jump_is_gated_in_every_mode_never_sent_as_extpos_and
 
 # ----- SIGINT: the real `slingdrone serve` flying the simulator inside the CRTP peer -----
 
-SERVE_CONFIG = """\
-[drone]
-link = "crazyflie"
-[mocap]
-port = 0
-[feed]
-port = 0
-"""
-
-
 @fault("SIGINT/SIGTERM mid-flight", "crazyflie", "HOVER")
 def test_sigint_makes_serve_land_the_crazyflie_with_an_hl_land_close_and_exit_130(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
@@ -335,27 +322,10 @@ def test_sigint_makes_serve_land_the_crazyflie_with_an_hl_land_close_and_exit_13
 
 
 async def serve_signalled_in_hover(tmp_path: Path) -> None:
-    sim = SimWorld(grab_config(**{"sim.seed": 4, "drone.link": "crazyflie"}))
-    vehicle = SimVehicle(sim)
-    peer = await start_peer(provider=vehicle, sink=vehicle)
-    (tmp_path / "serve.toml").write_text(SERVE_CONFIG)
-    serve = Process([sys.executable, "-m", "slingdrone_server", "serve", "--config", str(tmp_path / "serve.toml"),
-                     "--uri", peer.uri, "--no-viewer", "--token", SERVE_TOKEN, "-v",
-                     "--record", str(tmp_path / "serve.mcap")])
-    flying_task: asyncio.Task[None] | None = None
-    try:
-        feed = await asyncio.to_thread(serve.wait_for, r"feed:\s+(ws://\S+)")
-        mocap = await asyncio.to_thread(serve.wait_for, r"mocap:\s+vicon on [\d.]+:(\d+)")
-        flying_task = asyncio.get_running_loop().create_task(fly_the_sim(sim, int(mocap.group(1))))
-        await asyncio.wait_for(take_off_through_the_feed(feed.group(1)), LINE_TIMEOUT_S)
+    async with serving(tmp_path, "crazyflie") as (serve, sim, vehicle, peer):
         await asyncio.to_thread(serve.wait_for, r" TAKEOFF -> HOVER: ")
         serve.proc.send_signal(signal.SIGINT)
         code = await asyncio.to_thread(serve.finish)
-    finally:
-        serve.kill()
-        if flying_task is not None:
-            flying_task.cancel()
-        await peer.close()
     out = "".join(serve.lines)
     assert code == 130 and "Traceback" not in out, out
     landing = serve.transitions()[-2:]

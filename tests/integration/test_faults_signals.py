@@ -25,6 +25,7 @@ import threading
 import time
 from collections.abc import AsyncIterator
 from pathlib import Path
+from typing import Any
 
 import pytest
 import websockets
@@ -35,6 +36,7 @@ from slingdrone_server.recording.replay import ReplayOptions, replay_file
 from slingdrone_server.sim.loop import SimWorld
 from tests.integration.replay_cli import ROOT, demo_command
 from tests.integration.test_faults_sim import fault
+from tests.peers.crtp_peer import start_peer
 from tests.peers.hw_stack import grab_config
 from tests.peers.mavlink_peer import MavlinkPeer
 from tests.peers.sim_vehicle import SimVehicle
@@ -144,18 +146,15 @@ def test_a_second_signal_forces_the_exit_at_once(tmp_path: Path) -> None:
     assert "TAKEOFF" in replayed["modes_visited"]
 
 
-# ----- serve: the real CLI against the simulator inside a MAVLink peer (in this process) -----
+# ----- serve: the real CLI against the simulator inside a MAVLink or CRTP peer (in this process) -----
 
 SERVE_TOKEN = "signal-test"
-SERVE_CONFIG = """\
-[drone]
-link = "mavlink"
-link_timeout_s = 2.5  # as in configs/mavlink.toml
-[mocap]
-port = 0
-[feed]
-port = 0
-"""
+LINK_SETTINGS = {"mavlink": {"drone.link_timeout_s": 2.5}, "crazyflie": {}}  # 2.5 s: configs/mavlink.toml
+
+
+def serve_config(link: str) -> str:
+    drone = "".join(f"{key.removeprefix('drone.')} = {value}\n" for key, value in LINK_SETTINGS[link].items())
+    return f'[drone]\nlink = "{link}"\n{drone}[mocap]\nport = 0\n[feed]\nport = 0\n'
 
 
 async def fly_the_sim(sim: SimWorld, mocap_port: int) -> None:
@@ -196,14 +195,18 @@ def test_a_signal_makes_serve_land_the_vehicle_close_and_exit_128_plus_n(
 
 
 @contextlib.asynccontextmanager
-async def serving(tmp_path: Path) -> AsyncIterator[tuple[Process, SimWorld, SimVehicle, MavlinkPeer]]:
-    """serve flying the grab scenario's sim inside a MAVLink peer, taken off through the feed."""
-    cfg = grab_config(**{"sim.seed": 4, "drone.link": "mavlink", "drone.link_timeout_s": 2.5})
-    sim = SimWorld(cfg)
+async def serving(tmp_path: Path, link: str = "mavlink") -> AsyncIterator[tuple[Process, SimWorld, SimVehicle, Any]]:
+    """serve flying the grab scenario's sim inside a MAVLink (or CRTP) peer, taken off through
+    the feed: (serve, the sim, the vehicle, its peer)."""
+    sim = SimWorld(grab_config(**{"sim.seed": 4, "drone.link": link, **LINK_SETTINGS[link]}))
     vehicle = SimVehicle(sim)
-    peer = MavlinkPeer(vehicle, vehicle, autopilot="ardupilot")
-    await peer.start()
-    (tmp_path / "serve.toml").write_text(SERVE_CONFIG)
+    peer: Any
+    if link == "mavlink":
+        peer = MavlinkPeer(vehicle, vehicle, autopilot="ardupilot")
+        await peer.start()
+    else:
+        peer = await start_peer(provider=vehicle, sink=vehicle)
+    (tmp_path / "serve.toml").write_text(serve_config(link))
     serve = Process([sys.executable, "-m", "slingdrone_server", "serve", "--config", str(tmp_path / "serve.toml"),
                      "--uri", peer.uri, "--no-viewer", "--token", SERVE_TOKEN, "-v",
                      "--record", str(tmp_path / "serve.mcap")])

@@ -19,7 +19,6 @@ import asyncio
 import contextlib
 import re
 import signal
-import sys
 import time
 from collections.abc import AsyncIterator, Awaitable, Callable
 from dataclasses import dataclass
@@ -34,22 +33,13 @@ from slingdrone_server.core.geometry import Pose
 from slingdrone_server.core.vehicle import ExternalPose, Land, Stop, Telemetry
 from slingdrone_server.errors import LinkLost
 from slingdrone_server.recording.replay import ReplayOptions, replay_file
-from slingdrone_server.sim.loop import SimWorld
-from tests.integration.test_faults_crazyflie import SERVE_CONFIG
 from tests.integration.test_faults_signals import (
-    LINE_TIMEOUT_S,
-    SERVE_TOKEN,
     Process,
-    fly_the_sim,
     serving,
-    take_off_through_the_feed,
 )
 from tests.integration.test_faults_sim import fault
 from tests.integration.test_hw_crazyflie_scenario import hl_commands
 from tests.peers import crtp_testing, mavlink_peer
-from tests.peers.crtp_peer import start_peer
-from tests.peers.hw_stack import grab_config
-from tests.peers.sim_vehicle import SimVehicle
 
 SUSPEND_S = 5.0  # the fault itself: how long the process does not run (longer than both link timeouts)
 _STALL = re.compile(r"loop stalled ([\d.]+) s .*: (\d+) ticks skipped, one run at ([\d.]+)")
@@ -73,10 +63,11 @@ def assert_one_tick_then_landed(serve: Process, code: int) -> None:
     out = "".join(serve.lines)
     assert code == 130 and "Traceback" not in out, out
     assert "link lost" not in out and "refused" not in out, out  # the link lived through it
-    stalls = _STALL.findall(out)
-    assert len(stalls) == 1 and float(stalls[0][0]) > SUSPEND_S - 0.5, stalls
-    assert int(stalls[0][1]) >= (SUSPEND_S - 0.5) * TICK_HZ, stalls  # ~150 at 30 Hz, none of them run
-    assert f"{stalls[0][2]} HOVER -> LANDING: mocap stale" in out, out  # decided on that one tick
+    stalls = _STALL.findall(out)  # a loaded machine adds short ones (a few ticks): harmless
+    suspended = [s for s in stalls if float(s[0]) > SUSPEND_S - 0.5]
+    assert len(suspended) == 1, stalls
+    assert int(suspended[0][1]) >= (SUSPEND_S - 0.5) * TICK_HZ, stalls  # ~150 at 30 Hz, none of them run
+    assert f"{suspended[0][2]} HOVER -> LANDING: mocap stale" in out, out  # decided on that one tick
     after = serve.transitions()[[t[:2] for t in serve.transitions()].index(("TAKEOFF", "HOVER")) + 1:]
     assert [t[:2] for t in after] == [("HOVER", "LANDING"), ("LANDING", "IDLE")], after
     stale = re.match(r"mocap stale: (\d+\.\d+) s old", after[0][2])
@@ -100,26 +91,9 @@ def test_serve_suspended_five_seconds_lands_the_crazyflie_once_and_keeps_its_lin
 
 
 async def crazyflie_suspended(tmp_path: Path) -> None:
-    sim = SimWorld(grab_config(**{"sim.seed": 4, "drone.link": "crazyflie"}))
-    vehicle = SimVehicle(sim)
-    peer = await start_peer(provider=vehicle, sink=vehicle)
-    (tmp_path / "serve.toml").write_text(SERVE_CONFIG)
-    serve = Process([sys.executable, "-m", "slingdrone_server", "serve", "--config", str(tmp_path / "serve.toml"),
-                     "--uri", peer.uri, "--no-viewer", "--token", SERVE_TOKEN, "-v",
-                     "--record", str(tmp_path / "serve.mcap")])
-    flying: asyncio.Task[None] | None = None
-    try:
-        feed = await asyncio.to_thread(serve.wait_for, r"feed:\s+(ws://\S+)")
-        mocap = await asyncio.to_thread(serve.wait_for, r"mocap:\s+vicon on [\d.]+:(\d+)")
-        flying = asyncio.get_running_loop().create_task(fly_the_sim(sim, int(mocap.group(1))))
-        await asyncio.wait_for(take_off_through_the_feed(feed.group(1)), LINE_TIMEOUT_S)
+    async with serving(tmp_path, "crazyflie") as (serve, sim, vehicle, peer):
         await suspend_in_hover(serve)
         code = await asyncio.to_thread(serve.finish)
-    finally:
-        serve.kill()
-        if flying is not None:
-            flying.cancel()
-        await peer.close()
     assert_one_tick_then_landed(serve, code)
     # the land reached the Crazyflie once (then motors off at IDLE), and it flew it down
     land_cmd = Land(sim.config.drone.land_duration_s)
