@@ -224,6 +224,17 @@ async def serving(tmp_path: Path, link: str = "mavlink") -> AsyncIterator[tuple[
         await peer.close()
 
 
+def assert_one_nav_land_flown(sim: SimWorld, vehicle: SimVehicle, peer: MavlinkPeer) -> None:
+    """The vehicle was told to land, over MAVLink, once, and did: on the floor, disarmed by its
+    autopilot; from the NAV_LAND on, no set-point (the stream of the hold or the plan stopped)."""
+    nav_land = peer.commands(mav2.MAV_CMD_NAV_LAND)
+    assert len(nav_land) == 1
+    rest = peer.received[peer.received.index(nav_land[0]):]
+    assert [m for m in rest if m.type == "SET_POSITION_TARGET_LOCAL_NED"] == []
+    assert [cmd for _, cmd in vehicle.log.applied if isinstance(cmd, Land)]
+    assert sim.world.drone_position_m[2] < 0.05
+
+
 async def serve_signalled(tmp_path: Path, sig: signal.Signals, mode: str) -> None:
     """serve flies the grab scenario (real time: serve's clock is the loop's) until ``mode``."""
     async with serving(tmp_path) as (serve, sim, vehicle, peer):
@@ -237,14 +248,7 @@ async def serve_signalled(tmp_path: Path, sig: signal.Signals, mode: str) -> Non
     assert landing[1][:2] == ("LANDING", "IDLE"), landing
     assert re.search(rf"serve stopped \({sig.name}\): drone landed \(was {mode}, now IDLE\); recording closed: "
                      rf".*serve\.mcap \(\d+ records\); link closed; exit {128 + sig}", out), out
-    # the vehicle was told to land, over MAVLink, once, and did: on the floor, disarmed by its autopilot;
-    # from the NAV_LAND on, no set-point (the stream of the hold or the plan stopped)
-    nav_land = peer.commands(mav2.MAV_CMD_NAV_LAND)
-    assert len(nav_land) == 1
-    rest = peer.received[peer.received.index(nav_land[0]):]
-    assert [m for m in rest if m.type == "SET_POSITION_TARGET_LOCAL_NED"] == []
-    assert [cmd for _, cmd in vehicle.log.applied if isinstance(cmd, Land)]
-    assert sim.world.drone_position_m[2] < 0.05
+    assert_one_nav_land_flown(sim, vehicle, peer)
     replayed = (await replay_file(tmp_path / "serve.mcap", ReplayOptions())).summary()
     assert not replayed["source"]["truncated"] and replayed["recording"]["transitions_match"]
     assert [(t["from"], t["to"]) for t in replayed["recording"]["transitions"]][-2:] == [

@@ -26,7 +26,6 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-from pymavlink.dialects.v20 import ardupilotmega as mav2
 
 from slingdrone_server.config import SlingDroneConfig
 from slingdrone_server.core.geometry import Pose
@@ -35,6 +34,7 @@ from slingdrone_server.errors import LinkLost
 from slingdrone_server.recording.replay import ReplayOptions, replay_file
 from tests.integration.test_faults_signals import (
     Process,
+    assert_one_nav_land_flown,
     serving,
 )
 from tests.integration.test_faults_sim import fault
@@ -114,13 +114,7 @@ async def mavlink_suspended(tmp_path: Path) -> None:
         await suspend_in_hover(serve)
         code = await asyncio.to_thread(serve.finish)
     assert_one_tick_then_landed(serve, code)
-    # one NAV_LAND, executed; no set-point from it on (the hold's stream stopped)
-    nav_land = peer.commands(mav2.MAV_CMD_NAV_LAND)
-    assert len(nav_land) == 1
-    rest = peer.received[peer.received.index(nav_land[0]):]
-    assert [m for m in rest if m.type == "SET_POSITION_TARGET_LOCAL_NED"] == []
-    assert [cmd for _, cmd in vehicle.log.applied if isinstance(cmd, Land)]
-    assert sim.world.drone_position_m[2] < 0.05
+    assert_one_nav_land_flown(sim, vehicle, peer)
     await assert_replays(tmp_path)
 
 
