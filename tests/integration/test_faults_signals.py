@@ -243,14 +243,20 @@ async def serve_signalled(tmp_path: Path, sig: signal.Signals, mode: str) -> Non
         code = await asyncio.to_thread(serve.finish)
     out = "".join(serve.lines)
     assert code == 128 + sig and "Traceback" not in out, out
+    stopped = re.search(rf"serve stopped \({sig.name}\): drone landed \(was (\w+), now IDLE\); recording closed: "
+                        rf".*serve\.mcap \(\d+ records\); link closed; exit {128 + sig}", out)
+    assert stopped, out
+    was = stopped.group(1)  # ``mode``, unless the flight moved on before the signal was handled
+    trs = [t[:2] for t in serve.transitions()]
+    between = trs[trs.index(next(t for t in trs if t[1] == mode)) + 1:-2]
+    assert [t[0] for t in between] == [mode, *[t[1] for t in between]][:len(between)] and (
+        was == (between[-1][1] if between else mode)), (mode, was, trs)  # one path on, no landing in it
     landing = serve.transitions()[-2:]
-    assert landing[0][:2] == (mode, "LANDING") and landing[0][2].startswith("land: requested"), landing
+    assert landing[0][:2] == (was, "LANDING") and landing[0][2].startswith("land: requested"), landing
     assert landing[1][:2] == ("LANDING", "IDLE"), landing
-    assert re.search(rf"serve stopped \({sig.name}\): drone landed \(was {mode}, now IDLE\); recording closed: "
-                     rf".*serve\.mcap \(\d+ records\); link closed; exit {128 + sig}", out), out
     assert_one_nav_land_flown(sim, vehicle, peer)
     replayed = (await replay_file(tmp_path / "serve.mcap", ReplayOptions())).summary()
     assert not replayed["source"]["truncated"] and replayed["recording"]["transitions_match"]
     assert [(t["from"], t["to"]) for t in replayed["recording"]["transitions"]][-2:] == [
-        (mode, "LANDING"), ("LANDING", "IDLE")]
+        (was, "LANDING"), ("LANDING", "IDLE")]
 
