@@ -229,6 +229,7 @@ class _Rig:
 
 async def _measure(aims: int) -> dict[str, Any]:
     config = replace(replace(SlingDroneConfig(), "sim.scenario", "grab"), "viewer.port", 0)
+    config = replace(config, "mocap.port", 0)  # ephemeral: a running demo or suite may hold 51001
     rig = _Rig(config, aims)
     child: asyncio.subprocess.Process | None = None
     try:
