@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import sys
 from collections.abc import Sequence
 
@@ -20,13 +21,19 @@ SUBCOMMANDS: tuple[str, ...] = ("trajectory", "bench", "demo", "serve", "replay"
 DEFAULT_CONFIGS: dict[str, str] = {"demo": "demo"}
 
 
-def build_parser() -> argparse.ArgumentParser:
+def build_parser(command: str | None = None) -> argparse.ArgumentParser:
+    """Every subcommand; with ``command`` (one of them) only its module is imported, the others
+    get a bare entry: their imports (viser, scipy, the recorder) cost seconds at each start.
+    Without one (``--help``, a typo) all are, for their help lines."""
     parser = argparse.ArgumentParser(
         prog="slingdrone", description="SlingDrone: a leashed quadrotor as a slingshot pointer."
     )
     parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     for name in SUBCOMMANDS:
+        if command in SUBCOMMANDS and name != command:
+            sub.add_parser(name)
+            continue
         module = importlib.import_module(f"{__name__}.{name}")  # listed: it must exist
         p = sub.add_parser(name, help=module.HELP, description=module.HELP)
         module.add_arguments(p)
@@ -37,7 +44,9 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    args = build_parser().parse_args(argv)
+    argv = sys.argv[1:] if argv is None else list(argv)
+    named = next((arg for arg in argv if not arg.startswith("-")), None)  # no top-level option takes a value
+    args = build_parser(named).parse_args(argv)
     try:
         return int(args._run(args))
     except SlingDroneError as exc:
@@ -45,6 +54,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 2
     except KeyboardInterrupt:
         return 130
+    except BrokenPipeError:  # `slingdrone configs | head`: the reader left early, nothing is wrong
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())  # no second error at exit
+        return 1
 
 
 if __name__ == "__main__":  # pragma: no cover

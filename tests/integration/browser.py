@@ -10,7 +10,7 @@ from __future__ import annotations
 import asyncio
 import contextlib
 import math
-from collections.abc import AsyncIterator, Callable
+from collections.abc import AsyncIterator, Awaitable, Callable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -103,14 +103,17 @@ def count_matching(img: np.ndarray, mask_fn: Callable[[np.ndarray, np.ndarray, n
 
 
 async def wait_for_screenshot(
-    page: Page, accept: Callable[[np.ndarray], bool], timeout_s: float = 60.0
+    page: Page, accept: Callable[[np.ndarray], bool], timeout_s: float = 60.0,
+    page_shows: Callable[[], Awaitable[bool]] | None = None,
 ) -> np.ndarray:
-    """Screenshot until ``accept`` says the frame shows what we wait for (or time out)."""
+    """Screenshot until ``accept`` says the frame shows what we wait for (or time out), and
+    ``page_shows`` holds for the page right after that frame: the two are seen together (a
+    scene and a GUI readout checked apart can come from two different moments of a flight)."""
 
     async def poll() -> np.ndarray:
         while True:
             img = await screenshot_rgb(page)
-            if accept(img):
+            if accept(img) and (page_shows is None or await page_shows()):
                 return img
             await page.wait_for_timeout(100)  # let the renderer draw another frame
 

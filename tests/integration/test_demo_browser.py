@@ -60,9 +60,9 @@ async def test_demo_viewer_shows_drone_and_dashed_trajectory_while_aiming() -> N
                 lambda img: browser.count_near(img, TRAJECTORY_RGB) > MIN_DEMO_LINE_PIXELS
                 and _is_dashed(scene(img)),
                 timeout_s=AIM_TIMEOUT_S,
+                page_shows=page.get_by_text("SLINGSHOT").first.is_visible,
             )
             await browser.screenshot_rgb(page, "demo_aiming.png")
-            assert await page.get_by_text("SLINGSHOT").first.is_visible()
     # A page that rendered nothing has no magenta, no dash blobs and no drone: all three fail.
     assert drone_blue(scene(shown)) > MIN_DRONE_PIXELS
     assert "Traceback" not in "".join(demo.output)

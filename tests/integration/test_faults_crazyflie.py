@@ -50,19 +50,11 @@ NAN3 = (math.nan, math.inf, -math.inf)
 modes = functools.partial(pytest.mark.parametrize, "mode", ids=lambda m: m.name)
 
 
-async def reach(stack: HwStack, mode: Mode, since: int = 0) -> Mark:
-    """The watch's ``reach``; if it never comes, fail with every transition and its reason."""
-    try:
-        return await stack.watch.reach(mode, since)
-    except TimeoutError:
-        raise AssertionError([(m.transition.to_mode.name, m.transition.reason) for m in stack.watch.marks]) from None
-
-
 @contextlib.asynccontextmanager
 async def flying(mode: Mode) -> AsyncIterator[tuple[HwStack, int]]:
     """The stack as it enters ``mode`` (its plan, if any, being uploaded): (stack, next mark)."""
     async with crazyflie_stack(SPEED) as stack:
-        entered = await reach(stack, mode)
+        entered = await stack.watch.reach(mode)
         yield stack, stack.watch.marks.index(entered) + 1
 
 
@@ -132,7 +124,7 @@ def landed_by_hl_land(stack: HwStack, land: Mark) -> None:
 async def test_mocap_loss_holds_then_lands_with_no_extpos_once_stale(mode: Mode) -> None:
     async with flying(mode) as (stack, since):
         stack.master.mocap_paused = True
-        await reach(stack, Mode.LANDING, since)
+        await stack.watch.reach(Mode.LANDING, since)
         await stack.peer.wait_for_command(Land, timeout_s=WAIT_S)
     hold, land = assert_held_then_landed(stack, since, mode, "mocap stale", stack.sim.config.safety.mocap_stale_s)
     landed_by_hl_land(stack, land)
@@ -158,7 +150,7 @@ def silent_flight(mode: Mode) -> SilentRun:
 async def _silent_flight(mode: Mode) -> SilentRun:
     async with flying(mode) as (stack, since):
         stack.peer.silent = True  # a dead radio: nothing answered, nothing executed
-        await reach(stack, Mode.LANDING, since)
+        await stack.watch.reach(Mode.LANDING, since)
         seen = await stack.watch.until(lambda: stack.daemon.last_snapshot if stack.daemon.stats.link_lost else None)
         await stack.watch.tick_at(seen.t_s + 0.1)  # a datagram cflib sent before it gave up has arrived
         n_lost = len(stack.peer.packets)
@@ -198,7 +190,7 @@ def test_cflib_declares_the_silent_link_lost_and_nothing_is_sent_after(mode: Mod
 async def test_low_battery_in_the_log_block_lands_with_one_hl_land(mode: Mode) -> None:
     async with flying(mode) as (stack, since):
         stack.vehicle.battery_override_v = stack.sim.config.safety.battery_land_v - 0.1
-        land = await reach(stack, Mode.LANDING, since)
+        land = await stack.watch.reach(Mode.LANDING, since)
         await stack.peer.wait_for_command(Land, timeout_s=WAIT_S)
     assert stack.watch.marks.index(land) == since, stack.watch.modes(since - 1)  # straight to it
     assert land.transition.from_mode is mode and land.transition.reason.startswith("battery low")
@@ -220,7 +212,7 @@ async def test_nan_log_values_are_handed_on_counted_never_fresh_and_land(mode: M
     async with flying(mode) as (stack, since):
         poisoned = len(stack.peer.packets)
         stack.vehicle.state_fault = nonfinite  # the log blocks carry NaN/±inf floats from now on
-        land = await reach(stack, Mode.LANDING, since)
+        land = await stack.watch.reach(Mode.LANDING, since)
         await stack.peer.wait_for_command(Land, timeout_s=WAIT_S)
     limit_s = stack.sim.config.safety.telemetry_stale_s
     if mode is Mode.HOVER:  # nothing to hold: straight to LANDING after 4 × 0.5 s
@@ -247,7 +239,7 @@ async def test_seventy_degree_roll_while_flying_a_plan_is_an_estop_packet_with_n
     """Even with the plan's upload under way: the e-stop does not wait for it, nothing follows it."""
     async with flying(mode) as (stack, since):
         stack.peer.roll_override_deg = 70.0
-        estop = await reach(stack, Mode.ESTOP, since)
+        estop = await stack.watch.reach(Mode.ESTOP, since)
         got = await stack.peer.wait_for(is_supervisor_stop, timeout_s=WAIT_S)
         await stack.watch.tick_at(estop.transition.t_s + 1.0)  # 30 more ticks: nothing else may fly it
     assert stack.watch.marks.index(estop) == since and estop.transition.from_mode is mode
@@ -267,12 +259,12 @@ async def once_in_every_mode(stack: HwStack, inject: Callable[[Mode], Awaitable[
     mode each injection began in (the daemon's, at its tick)."""
     began = []
     for mode in CYCLE:
-        entered = await reach(stack, mode)
+        entered = await stack.watch.reach(mode)
         now = await stack.watch.tick_at(entered.transition.t_s + 0.1)
         began.append(now.mode)
         await inject(mode)
-    delivered = await reach(stack, Mode.DELIVER)
-    await reach(stack, Mode.HOVER, stack.watch.marks.index(delivered))
+    delivered = await stack.watch.reach(Mode.DELIVER)
+    await stack.watch.reach(Mode.HOVER, stack.watch.marks.index(delivered))
     return began
 
 
@@ -295,11 +287,11 @@ async def test_a_half_metre_jump_is_gated_in_every_mode_never_sent_as_extpos_and
         stack.sim.emitter.fault = lambda b: {**b, "drone": Pose(
             (b["drone"].position_m[0], b["drone"].position_m[1], b["drone"].position_m[2] + 0.6),
             b["drone"].orientation)}
-        land = await reach(stack, Mode.LANDING, since)
+        land = await stack.watch.reach(Mode.LANDING, since)
         await stack.peer.wait_for_command(Land, timeout_s=WAIT_S)
         await stack.peer.wait_for(is_extpos, since=land.n_packets, timeout_s=WAIT_S)
     # gated: counted once per mode, and nothing else happened (no aim, release, landing, e-stop)
-    reasons = [(m.transition.to_mode.name, m.transition.reason) for m in stack.watch.marks]
+    reasons = stack.watch.reasons()
     assert began == list(CYCLE) and jumps == len(CYCLE), reasons
     assert stack.watch.modes()[:since] == NORMAL, reasons
     # F2: a gated frame never reaches the vehicle (no extpos steps by the jump); the jump that

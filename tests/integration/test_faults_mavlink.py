@@ -67,10 +67,10 @@ async def stack_in(*modes: Mode, each: Callable[[HwStack], None] | None = None,
     of them, in order), and that time: where the fault starts.
 
     At ``SPEED`` × wall clock, a loaded machine stalling the loop for 1/SPEED of a staleness
-    limit (125 ms of the 0.25 s mocap limit at 2×) already makes the core hold or land. If that
-    happens before the fault, the run is
-    not the one under test and starts afresh (at most ATTEMPTS runs); the fault phase, the
-    body of the ``async with``, is never repeated."""
+    limit (250 ms of the 0.5 s telemetry limit at 2×; the mocap limit is stretched, see
+    ``paced_config``) already makes the core hold or land. If that happens before the fault,
+    the run is not the one under test and starts afresh (at most ATTEMPTS runs); the fault
+    phase, the body of the ``async with``, is never repeated."""
     spoilt = []
     for _ in range(ATTEMPTS):
         async with mavlink_stack(SPEED) as stack:
@@ -83,12 +83,8 @@ async def stack_in(*modes: Mode, each: Callable[[HwStack], None] | None = None,
             else:
                 yield stack, fault_s
                 return
-        spoilt.append(_log(stack))
+        spoilt.append(stack.watch.reasons())
     raise AssertionError(f"never reached {modes[-1].name} unspoilt in {ATTEMPTS} runs: {spoilt}")
-
-
-def _log(stack: HwStack) -> list[tuple[float, str, str]]:
-    return [(round(m.transition.t_s, 2), m.transition.to_mode.name, m.transition.reason) for m in stack.watch.marks]
 
 
 def marks_since(stack: HwStack, t_s: float) -> list[Mark]:
@@ -136,7 +132,10 @@ def _telemetry_loss(stack: HwStack) -> None:
 
 
 def _low_battery(stack: HwStack) -> None:
+    """The voltage drops and the autopilot reports it at once: at 5 Hz (0.4 s on the daemon's
+    clock at 2×) a short throw's PROJECTILE could end before the next SYS_STATUS."""
     stack.vehicle.battery_override_v = stack.sim.config.safety.battery_land_v - 0.1
+    stack.peer.status_every = 1
 
 
 async def held_then_landed(mode: Mode, inject: Callable[[HwStack], None], why: str, holds: bool) -> HwStack:

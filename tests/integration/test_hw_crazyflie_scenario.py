@@ -33,7 +33,14 @@ from tests.peers.crtp_peer import ReceivedPacket, start_peer
 from tests.peers.crtp_testing import is_hl
 from tests.peers.crtp_vehicle import plan_end_m
 from tests.peers.scenario_watch import WAIT_S
-from tests.peers.hw_stack import LANDING_FAULTS, HwStack, grab_config, hw_stack, inject_landing_fault
+from tests.peers.hw_stack import (
+    LANDING_FAULTS,
+    HwStack,
+    grab_config,
+    hw_stack,
+    inject_landing_fault,
+    paced_config,
+)
 from tests.peers.sim_vehicle import SimVehicle
 
 SEED = 4  # grab scenario: the first throw is released at 8.1 s and delivered by 15.2 s
@@ -44,7 +51,7 @@ FLIGHT_MODES = ("TAKEOFF", "HOVER", "SLINGSHOT", "RELEASED", "PROJECTILE", "SEAR
 async def crazyflie_stack(speed: float = 1.0) -> AsyncIterator[HwStack]:
     """Sim inside the CRTP peer, CrazyflieLink to it, daemon, Vicon receiver, paced master running
     at ``speed`` × the wall clock (see :func:`hw_stack`)."""
-    cfg = grab_config(**{"sim.seed": SEED, "drone.link": "crazyflie"})
+    cfg = paced_config(grab_config(**{"sim.seed": SEED, "drone.link": "crazyflie"}), speed)
     sim = SimWorld(cfg)
     vehicle = SimVehicle(sim)
     peer = await start_peer(provider=vehicle, sink=vehicle)

@@ -29,7 +29,14 @@ from slingdrone_server.core.vehicle import (
 from slingdrone_server.sim.loop import SimWorld
 from tests.peers.mavlink_peer import MavlinkPeer, Received, ned, world
 from tests.peers.scenario_watch import WAIT_S, Mark
-from tests.peers.hw_stack import LANDING_FAULTS, HwStack, grab_config, hw_stack, inject_landing_fault
+from tests.peers.hw_stack import (
+    LANDING_FAULTS,
+    HwStack,
+    grab_config,
+    hw_stack,
+    inject_landing_fault,
+    paced_config,
+)
 from tests.peers.sim_vehicle import SimVehicle
 
 SEED = 4  # grab scenario: the first throw is released early (≈ 8 s) and delivered by ≈ 16 s
@@ -56,7 +63,7 @@ async def mavlink_stack(speed: float = 1.0) -> AsyncIterator[HwStack]:
     """Sim inside the MAVLink peer, MavlinkLink to it, daemon, Vicon receiver, master paced at
     ``speed`` × wall clock (the peer's and the link's own timers stay wall-clock)."""
     # link_timeout_s as in configs/mavlink.toml: one lost 1 Hz HEARTBEAT is tolerated
-    cfg = grab_config(**{"sim.seed": SEED, "drone.link": "mavlink", "drone.link_timeout_s": 2.5})
+    cfg = paced_config(grab_config(**{"sim.seed": SEED, "drone.link": "mavlink", "drone.link_timeout_s": 2.5}), speed)
     sim = SimWorld(cfg)
     vehicle = SimVehicle(sim)
     peer = MavlinkPeer(vehicle, vehicle, autopilot="ardupilot")
@@ -136,7 +143,9 @@ def attribute_setpoints(
 def span_s(samples: Sequence[Received]) -> float:
     """How far into its motion the link got: last sample time − first, by their own stamps."""
     boot_ms = [m.fields["time_boot_ms"] for m in samples]
-    assert boot_ms == sorted(set(boot_ms))  # one sample per instant, in order
+    # in order; not one per millisecond: the samples of a later hold at the same point (DELIVER's,
+    # then HOVER's: not told apart) begin with one sent at once, in the stream's last millisecond
+    assert boot_ms == sorted(boot_ms)
     return (boot_ms[-1] - boot_ms[0]) / 1000.0
 
 

@@ -70,6 +70,21 @@ def grab_config(**settings: object) -> SlingDroneConfig:
     return cfg
 
 
+LOAD_HEADROOM = 2.0  # a shared 2-core CI machine (Chromium in the other worker) stalls the loop
+
+
+def paced_config(cfg: SlingDroneConfig, speed: float) -> SlingDroneConfig:
+    """``cfg`` with its mocap-stale limit stretched by ``speed`` × :data:`LOAD_HEADROOM`.
+
+    The limit is a wall-clock promise (0.25 s without a frame holds): at ``speed`` × the wall
+    clock one loop stall ages mocap ``speed`` times as much, and a loaded CI machine stalls more
+    than a lab PC, so an unscaled limit holds flights that no fault touched. Tests that check
+    the stale rules read the limit back from the config. The telemetry limit stays as it is:
+    it must stay below cflib's wall-clock 1 s link timeout for the stale rule to be the one
+    that acts on a silent radio."""
+    return replace(cfg, "safety.mocap_stale_s", cfg.safety.mocap_stale_s * speed * LOAD_HEADROOM)
+
+
 @contextlib.asynccontextmanager
 async def hw_stack(
     cfg: SlingDroneConfig, sim: SimWorld, vehicle: SimVehicle, peer: Any,

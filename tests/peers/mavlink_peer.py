@@ -2,7 +2,7 @@
 
 It plays an autopilot (ArduPilot or PX4 flavour, as its HEARTBEAT says): HEARTBEAT with the
 armed flag and mode, LOCAL_POSITION_NED + ATTITUDE at ``telemetry_rate_hz``, SYS_STATUS every
-tenth of those, and a COMMAND_ACK for every COMMAND_LONG (result per command id, settable).
+``status_every``-th of those (tenth), and a COMMAND_ACK for every COMMAND_LONG (result per command id, settable).
 Every message it receives is recorded (type, fields, arrival ``loop.time()``) so tests assert
 on real packets. Two seams take a simulator later: ``StateProvider.state()`` (world-frame
 Telemetry) feeds the telemetry, and ``CommandSink.on_command()`` gets each packet translated
@@ -138,6 +138,7 @@ class MavlinkPeer:
         self.silent = False
         self.telemetry_silent = False
         self.roll_override_deg: float | None = None
+        self.status_every = 10  # telemetry ticks per SYS_STATUS (its battery voltage): 5 Hz
         self.command_results: dict[int, int] = {}  # command id → MAV_RESULT (default ACCEPTED)
         self.unanswered: set[int] = set()  # command ids recorded but never ACKed
         self.armed = False
@@ -265,7 +266,7 @@ class MavlinkPeer:
         tick = 0
         while True:
             if not (self.silent or self.telemetry_silent):
-                self._send_state(self.provider.state(), tick % 10 == 0)
+                self._send_state(self.provider.state(), tick % self.status_every == 0)
             tick += 1
             await asyncio.sleep(1.0 / self.telemetry_rate_hz)
 

@@ -60,12 +60,16 @@ class ModeWatch(NullObserver):
         self._ticked.set()
 
     async def until(self, found: Callable[[], T | None]) -> T:
-        """Re-check after every tick until ``found()`` gives something (waits for it)."""
-        async with asyncio.timeout(WAIT_S):
-            while (hit := found()) is None:
-                self._ticked.clear()
-                await self._ticked.wait()
-            return hit
+        """Re-check after every tick until ``found()`` gives something (waits for it); if it
+        never comes, fail with every transition and its reason: what the flight did instead."""
+        try:
+            async with asyncio.timeout(WAIT_S):
+                while (hit := found()) is None:
+                    self._ticked.clear()
+                    await self._ticked.wait()
+                return hit
+        except TimeoutError:
+            raise AssertionError(f"not within {WAIT_S} s; the flight did: {self.reasons()}") from None
 
     async def reach(self, mode: Mode, since: int = 0) -> Mark:
         """The first transition into ``mode`` from mark index ``since`` on (waits for it)."""
@@ -75,6 +79,10 @@ class ModeWatch(NullObserver):
     async def tick_at(self, t_s: float) -> Snapshot:
         """The first snapshot the daemon ticked at ``t_s`` (its clock) or later (waits for it)."""
         return await self.until(lambda: self._last if self._last and self._last.t_s >= t_s else None)
+
+    def reasons(self) -> list[tuple[float, str, str]]:
+        """Every transition: (daemon time, mode entered, why)."""
+        return [(round(m.transition.t_s, 2), m.transition.to_mode.name, m.transition.reason) for m in self.marks]
 
     def modes(self, since: int = 0) -> list[str]:
         return [m.transition.to_mode.value for m in self.marks[since:]]

@@ -4,6 +4,9 @@ when the CLI is built or the section is asked for, never silently left out."""
 from __future__ import annotations
 
 import argparse
+import ast
+import subprocess
+import sys
 
 import pytest
 
@@ -30,3 +33,28 @@ def test_a_missing_bench_section_module_is_an_import_error(monkeypatch: pytest.M
     args = argparse.Namespace(only=["no_such_section"], json=True, quick=True)
     with pytest.raises(ModuleNotFoundError, match="no_such_section"):
         bench_cli.run(args)
+
+
+def _run_cli(code: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+
+
+def test_a_named_subcommand_imports_only_its_own_module() -> None:
+    """`slingdrone configs` must not pay for the others' imports (scipy, the recorder: seconds at
+    every start); without a name (`--help`) every module is imported, for the help lines."""
+    listed = "sorted(m.rsplit('.', 1)[1] for m in sys.modules if m.startswith('slingdrone_server.cli.'))"
+    named = _run_cli(f"import sys; from slingdrone_server.cli import main; rc = main(['configs']); print(rc, {listed})")
+    assert named.returncode == 0, named.stderr
+    assert named.stdout.splitlines()[-1] == "0 ['configs']"
+    every = _run_cli(f"import sys; from slingdrone_server.cli import build_parser; build_parser(); print({listed})")
+    assert set(cli.SUBCOMMANDS) <= set(ast.literal_eval(every.stdout.strip())), every.stderr
+
+
+def test_a_reader_that_leaves_early_is_no_traceback() -> None:
+    """`slingdrone configs | head -1`: the pipe closes before the output is written."""
+    child = subprocess.Popen([sys.executable, "-m", "slingdrone_server", "configs"],
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    assert child.stdout is not None and child.stderr is not None
+    child.stdout.close()  # before the interpreter has even started: every write meets a closed pipe
+    _, err = child.communicate(timeout=60)
+    assert child.returncode == 1 and b"Traceback" not in err, err
