@@ -18,7 +18,7 @@ $(STAMP): $(BIN)/python pyproject.toml tests/js/package.json tests/js/package-lo
 install: $(STAMP)
 
 test: $(STAMP)
-	$(BIN)/python -m pytest -q -n 2 --dist loadfile --durations=25
+	$(BIN)/python -m pytest -q -n 3 --dist loadfile --durations=25
 
 demo: $(STAMP)
 	$(BIN)/slingdrone demo

@@ -6,8 +6,8 @@ timeout. After the session this names every such thread with its stack and exits
 Idle executor workers are not counted: the exit wakes and ends them.
 
 The files that run longest (real-time flights through protocol peers, browsers, the study
-session) are collected first, so that `pytest -n 2 --dist loadfile` starts them first and the
-two workers end together instead of one waiting out a long file at the end.
+session) are collected first, so that `pytest -n 3 --dist loadfile` starts them first and the
+workers end together instead of one waiting out a long file at the end.
 
 Hypothesis runs without its 200 ms per-example deadline: on a shared 2-core machine a slow
 example is load, not a failure (the suite never fails on timing).

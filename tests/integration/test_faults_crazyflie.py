@@ -38,7 +38,7 @@ from tests.integration.test_hw_crazyflie_scenario import (
 )
 from tests.peers import crtp_codec as c
 from tests.peers.crtp_peer import ReceivedPacket
-from tests.peers.hw_stack import HwStack
+from tests.peers.hw_stack import HwStack, entered_unspoilt, unspoilt_run
 from tests.peers.scenario_watch import WAIT_S, Mark
 
 SPEED = 2.0  # at 2.5× or 3× a loaded 2-core machine starves the loop: spurious mocap/telemetry-stale holds
@@ -52,10 +52,14 @@ modes = functools.partial(pytest.mark.parametrize, "mode", ids=lambda m: m.name)
 
 @contextlib.asynccontextmanager
 async def flying(mode: Mode) -> AsyncIterator[tuple[HwStack, int]]:
-    """The stack as it enters ``mode`` (its plan, if any, being uploaded): (stack, next mark)."""
-    async with crazyflie_stack(SPEED) as stack:
-        entered = await stack.watch.reach(mode)
-        yield stack, stack.watch.marks.index(entered) + 1
+    """The stack as it enters ``mode`` (its plan, if any, being uploaded): (stack, next mark).
+    A run spoilt before (a loaded machine's stall) starts afresh."""
+    async def entered(stack: HwStack) -> int | None:
+        hit = await entered_unspoilt(stack, mode)
+        return None if hit is None else stack.watch.marks.index(hit) + 1
+
+    async with unspoilt_run(lambda: crazyflie_stack(SPEED), entered) as run:
+        yield run
 
 
 def motion_after(stack: HwStack, mark: Mark) -> list[object]:

@@ -27,7 +27,7 @@ from tests.integration.test_faults_sim import fault, one_frame_jump
 from tests.integration.test_hw_mavlink_scenario import (
     HOLD_MASK, POSE, SETPOINT, after, commands_long, is_force_disarm, mavlink_stack, ned_of, within,
 )
-from tests.peers.hw_stack import HwStack
+from tests.peers.hw_stack import HwStack, entered_unspoilt, spoilt, unspoilt_run
 from tests.peers.mavlink_peer import world
 from tests.peers.scenario_watch import Mark
 
@@ -37,25 +37,14 @@ NAV_LAND = mav2.MAV_CMD_NAV_LAND
 DEEP = (Mode.SLINGSHOT, Mode.SEARCH, Mode.RETURN)
 HOLD_AT_P_DES = (Mode.SLINGSHOT,)  # aiming: held at p_des; flying: held where it is
 JUMP_M = 0.6
-ATTEMPTS = 3
-NO_AIM_FLIGHT = (Mode.SLINGSHOT, Mode.RELEASED)  # back to HOVER from these: an aim that flew nothing
-
-
-def _spoilt(m: Mark) -> bool:
-    """A transition no fault under test caused that ends the flight under test (a take-off timed
-    out by slow ACKs is not one: HOVER's set-point brings the vehicle to p_des)."""
-    tr = m.transition
-    return (tr.to_mode in (Mode.LANDING, Mode.ESTOP) or "stale" in tr.reason
-            or (tr.to_mode is Mode.HOVER and tr.from_mode in NO_AIM_FLIGHT))
 
 
 async def in_mode(stack: HwStack, mode: Mode) -> float | None:
     """The daemon's time once the core is ``SETTLE_S`` into ``mode`` with nothing spoilt; None if spoilt."""
-    hit = await stack.watch.until(
-        lambda: next((m for m in stack.watch.marks if m.transition.to_mode is mode or _spoilt(m)), None))
-    if not _spoilt(hit):
+    hit = await entered_unspoilt(stack, mode)
+    if hit is not None:
         await stack.watch.tick_at(hit.transition.t_s + SETTLE_S)
-    if any(map(_spoilt, stack.watch.marks)) or stack.daemon.last_snapshot.mode is not mode:
+    if any(map(spoilt, stack.watch.marks)) or stack.daemon.last_snapshot.mode is not mode:
         return None
     return stack.master.now()
 
@@ -64,27 +53,19 @@ async def in_mode(stack: HwStack, mode: Mode) -> float | None:
 async def stack_in(*modes: Mode, each: Callable[[HwStack], None] | None = None,
                    ) -> AsyncIterator[tuple[HwStack, float]]:
     """A running stack ``SETTLE_S`` into the last of ``modes`` (calling ``each`` in every one
-    of them, in order), and that time: where the fault starts.
+    of them, in order), and that time: where the fault starts (a spoilt run starts afresh)."""
+    async def reach(stack: HwStack) -> float | None:
+        fault_s = None
+        for mode in modes:
+            fault_s = await in_mode(stack, mode)
+            if fault_s is None:
+                return None
+            if each is not None:
+                each(stack)
+        return fault_s
 
-    At ``SPEED`` × wall clock, a loaded machine stalling the loop for 1/SPEED of a staleness
-    limit (250 ms of the 0.5 s telemetry limit at 2×; the mocap limit is stretched, see
-    ``paced_config``) already makes the core hold or land. If that happens before the fault,
-    the run is not the one under test and starts afresh (at most ATTEMPTS runs); the fault
-    phase, the body of the ``async with``, is never repeated."""
-    spoilt = []
-    for _ in range(ATTEMPTS):
-        async with mavlink_stack(SPEED) as stack:
-            for mode in modes:
-                fault_s = await in_mode(stack, mode)
-                if fault_s is None:
-                    break
-                if each is not None:
-                    each(stack)
-            else:
-                yield stack, fault_s
-                return
-        spoilt.append(stack.watch.reasons())
-    raise AssertionError(f"never reached {modes[-1].name} unspoilt in {ATTEMPTS} runs: {spoilt}")
+    async with unspoilt_run(lambda: mavlink_stack(SPEED), reach) as run:
+        yield run
 
 
 def marks_since(stack: HwStack, t_s: float) -> list[Mark]:

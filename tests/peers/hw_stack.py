@@ -10,9 +10,10 @@ from __future__ import annotations
 
 import asyncio
 import contextlib
-from collections.abc import AsyncIterator, Callable
+from collections.abc import AsyncIterator, Awaitable, Callable
+from contextlib import AbstractAsyncContextManager
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, TypeVar
 
 from slingdrone_server.config import SlingDroneConfig, replace
 from slingdrone_server.core.vehicle import DroneCommand
@@ -21,9 +22,10 @@ from slingdrone_server.outputs.base import NullObserver
 from slingdrone_server.runtime.clock import SimClock
 from slingdrone_server.runtime.daemon import Daemon
 from slingdrone_server.runtime.sim_master import SimMaster
+from slingdrone_server.core.snapshot import Mode
 from slingdrone_server.runtime.stack import SimStack
 from slingdrone_server.sim.loop import SimWorld
-from tests.peers.scenario_watch import ModeWatch
+from tests.peers.scenario_watch import Mark, ModeWatch
 from tests.peers.sim_vehicle import SimVehicle
 
 
@@ -122,3 +124,45 @@ def inject_landing_fault(stack: HwStack, fault: str) -> str:
         return "battery low"
     stack.master.mocap_paused = True
     return "mocap stale"
+
+
+T = TypeVar("T")
+ATTEMPTS = 3
+NO_AIM_FLIGHT = (Mode.SLINGSHOT, Mode.RELEASED)  # back to HOVER from these: an aim that flew nothing
+
+
+def spoilt(m: Mark) -> bool:
+    """A transition no fault under test caused that ends the flight under test (a take-off timed
+    out by slow ACKs is not one: HOVER's set-point brings the vehicle to p_des)."""
+    tr = m.transition
+    return (tr.to_mode in (Mode.LANDING, Mode.ESTOP) or "stale" in tr.reason
+            or (tr.to_mode is Mode.HOVER and tr.from_mode in NO_AIM_FLIGHT))
+
+
+async def entered_unspoilt(stack: HwStack, mode: Mode) -> Mark | None:
+    """The transition into ``mode`` (waits for it); None if the flight was spoilt before it."""
+    hit = await stack.watch.until(
+        lambda: next((m for m in stack.watch.marks if m.transition.to_mode is mode or spoilt(m)), None))
+    return None if spoilt(hit) else hit
+
+
+@contextlib.asynccontextmanager
+async def unspoilt_run(
+    make_stack: Callable[[], AbstractAsyncContextManager[HwStack]],
+    reach: Callable[[HwStack], Awaitable[T | None]],
+) -> AsyncIterator[tuple[HwStack, T]]:
+    """A running stack on which ``reach`` got where the fault starts (what it gave: not None).
+
+    At 2× the wall clock a loaded machine stalling the loop for 1/2 of a staleness limit (the
+    0.5 s telemetry limit; mocap's is stretched, :func:`paced_config`) makes the core hold or
+    land. A run spoilt so before the fault is not the one under test and starts afresh (at most
+    ATTEMPTS runs); the fault phase, the body of the ``async with``, is never repeated."""
+    tried = []
+    for _ in range(ATTEMPTS):
+        async with make_stack() as stack:
+            got = await reach(stack)
+            if got is not None:
+                yield stack, got
+                return
+        tried.append(stack.watch.reasons())
+    raise AssertionError(f"spoilt before the fault in {ATTEMPTS} runs: {tried}")
