@@ -1,14 +1,20 @@
-"""The two ways cflib's memory module can leave its write lock held, driven through real cflib.
+"""The two ways cflib's memory module can leave its write lock held, and its ping thread racing
+a close, driven through real cflib.
 
-Both hung a CI run: the upload and ``close()`` waited forever, and the process could not exit
-(see ``drones/crazyflie/cflib_guards.py``). Each test ends with a bounded ``close()`` and checks
-that cflib's lock is free, so a hazard that comes back fails here within seconds.
+The first two hung a CI run: the upload and ``close()`` waited forever, and the process could
+not exit (see ``drones/crazyflie/cflib_guards.py``). Each test ends with a bounded ``close()``
+and checks that cflib's lock is free, so a hazard that comes back fails here within seconds.
+The ping race printed a traceback at a `serve` shutdown on a loaded machine.
 """
 
 from __future__ import annotations
 
 import asyncio
+import contextlib
 import socket
+import threading
+from collections.abc import Callable, Iterator
+from typing import Any
 
 import pytest
 
@@ -62,3 +68,54 @@ async def test_a_radio_that_fails_mid_upload_loses_the_link_without_a_deadlock()
             await asyncio.wait_for(fly, WAIT_S)
         assert write_lock_is_free(link)
         assert await closes_in_time(link)
+
+
+@contextlib.contextmanager
+def thread_deaths() -> Iterator[list[type[BaseException]]]:
+    """Exceptions that end a thread (cflib's threads print them and die) while the block runs."""
+    died: list[type[BaseException]] = []
+    previous = threading.excepthook
+    threading.excepthook = lambda args: died.append(args.exc_type)
+    try:
+        yield died
+    finally:
+        threading.excepthook = previous
+
+
+def ping_thread(link: CrazyflieLink) -> Callable[[], threading.Thread | None]:
+    """cflib's ping thread of the link's ``Crazyflie``, looked up when called."""
+    assert link._up is not None
+    latency = link._up.cf.link_statistics.latency
+    return lambda: latency._ping_thread_instance
+
+
+async def test_a_socket_closed_under_cflibs_ping_thread_kills_it_and_the_link_closes_it_first() -> None:
+    """cflib pings every 0.1 s on its own thread. The hazard, bare: the driver's socket closes
+    under it, the next ping fails and runs ``disconnected`` on the ping thread, which joins
+    itself (RuntimeError). The link's close stops that thread before the driver closes."""
+    with thread_deaths() as died:
+        async with peer_and_link() as (_peer, link):
+            ping = ping_thread(link)()
+            assert ping is not None and ping.is_alive()
+            assert link._up is not None
+            driver = link._up.cf.link
+            # the udp driver's close, held open between its two steps (a loaded machine's
+            # preemption): receiver stopped, socket closed, its error callback still set
+            driver._thread.stop()
+            driver.socket.close()
+            await asyncio.to_thread(ping.join, 2.0)
+        assert RuntimeError in died  # this cflib still has the race: the guard is needed
+    with thread_deaths() as died:
+        async with peer_and_link() as (_peer, link):
+            assert link._up is not None
+            driver = link._up.cf.link
+            pinging_at_close: list[bool] = []
+            close, pinger = driver.close, ping_thread(link)
+
+            def spied_close(*args: Any) -> None:
+                ping = pinger()
+                pinging_at_close.append(ping is not None and ping.is_alive())
+                close(*args)
+            driver.close = spied_close
+            assert await closes_in_time(link)
+        assert pinging_at_close == [False] and died == []

@@ -23,10 +23,12 @@ from pathlib import Path
 
 import pytest
 
+from slingdrone_server.core.flightplan.plans import evaluate
 from slingdrone_server.core.geometry import Pose
 from slingdrone_server.core.slingshot.rules import STALE_LAND_FACTOR
 from slingdrone_server.core.snapshot import Mode
-from slingdrone_server.core.vehicle import EmergencyStop, ExternalPose, GoTo, Land, Stop, Telemetry
+from slingdrone_server.core.safety import geofence
+from slingdrone_server.core.vehicle import EmergencyStop, ExternalPose, FlyTrajectory, GoTo, Land, Stop, Telemetry
 from slingdrone_server.recording.replay import ReplayOptions, replay_file
 from tests.integration.test_faults_signals import serving
 from tests.integration.test_faults_sim import fault, one_frame_jump
@@ -38,7 +40,7 @@ from tests.integration.test_hw_crazyflie_scenario import (
 )
 from tests.peers import crtp_codec as c
 from tests.peers.crtp_peer import ReceivedPacket
-from tests.peers.hw_stack import HwStack, entered_unspoilt, unspoilt_run
+from tests.peers.hw_stack import HwStack, entered_unspoilt, fly_to_deliver_in_a_draft, unspoilt_run
 from tests.peers.scenario_watch import WAIT_S, Mark
 
 SPEED = 2.0  # at 2.5× or 3× a loaded 2-core machine starves the loop: spurious mocap/telemetry-stale holds
@@ -305,6 +307,22 @@ async def test_a_half_metre_jump_is_gated_in_every_mode_never_sent_as_extpos_and
     # a jump that stays 10 frames: accepted, then land, nothing flown after
     assert land.transition.from_mode is Mode.HOVER and "stayed there 10 frames" in land.transition.reason
     landed_by_hl_land(stack, land)
+
+
+# ----- a draft toward the fence -----
+
+@fault("gust toward the fence", "crazyflie", "HOVER", "SLINGSHOT", "PROJECTILE", "SEARCH", "RETURN")
+async def test_a_steady_draft_through_a_whole_flight_keeps_the_crazyflie_in_the_arena() -> None:
+    """A 0.02 N draft toward the scene's first object, from HOVER to DELIVER: every go_to the
+    link sent (holds, the return's start) and every plan the core uploaded inside the geofence."""
+    async with flying(Mode.HOVER) as (stack, _):
+        assert await fly_to_deliver_in_a_draft(stack) == []
+    fence = geofence(stack.sim.config.arena).shrunk(-1e-5)
+    go_tos = [cmd for cmd in hl_commands(stack.peer.packets) if isinstance(cmd, GoTo)]
+    assert go_tos and all(fence.contains(cmd.position_m) for cmd in go_tos)
+    plans = [cmd.plan for _, cmd in stack.sent if isinstance(cmd, FlyTrajectory)]
+    assert len(plans) == 3 and all(
+        fence.contains(evaluate(plan, plan.duration_s * k / 20)[0]) for plan in plans for k in range(21))
 
 
 # ----- SIGINT: the real `slingdrone serve` flying the simulator inside the CRTP peer -----

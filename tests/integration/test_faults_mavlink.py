@@ -19,15 +19,15 @@ from collections.abc import AsyncIterator, Callable
 import pytest
 from pymavlink.dialects.v20 import ardupilotmega as mav2
 
-from slingdrone_server.core.geometry import Pose, Vec3, norm, sub
-from slingdrone_server.core.safety import arena_box, geofence
+from slingdrone_server.core.geometry import Pose, norm, sub
+from slingdrone_server.core.safety import geofence
 from slingdrone_server.core.snapshot import Mode
 from slingdrone_server.core.vehicle import EmergencyStop, ExternalPose, FlyTrajectory, GoTo, Grip, HoverAt, Land
 from tests.integration.test_faults_sim import fault, one_frame_jump
 from tests.integration.test_hw_mavlink_scenario import (
     HOLD_MASK, POSE, SETPOINT, after, commands_long, is_force_disarm, mavlink_stack, ned_of, within,
 )
-from tests.peers.hw_stack import HwStack, entered_unspoilt, spoilt, unspoilt_run
+from tests.peers.hw_stack import HwStack, entered_unspoilt, fly_to_deliver_in_a_draft, spoilt, unspoilt_run
 from tests.peers.mavlink_peer import world
 from tests.peers.scenario_watch import Mark
 
@@ -276,22 +276,6 @@ async def test_a_one_frame_flip_in_every_mode_is_gated_and_a_flip_that_stays_lan
 async def test_a_steady_draft_through_a_whole_flight_keeps_the_drone_in_the_arena() -> None:
     """A 0.02 N draft (6 % of the weight) toward the scene's first object, from HOVER to DELIVER."""
     async with stack_in(Mode.HOVER) as (stack, _):
-        p_des = stack.sim.config.slingshot.hover_m
-        ball = next(iter(stack.sim.world.objects.values()))
-        dx, dy = ball[0] - p_des[0], ball[1] - p_des[1]
-        n = math.hypot(dx, dy)
-        stack.sim.world.gust.bias_n = (0.02 * dx / n, 0.02 * dy / n, 0.0)
-        inside = arena_box(stack.sim.config.arena).shrunk(0.05)
-        out: list[Vec3] = []
-
-        def outside_or_done() -> bool | None:
-            p = stack.sim.world.drone_position_m
-            if not inside.contains(p):
-                out.append(p)
-            return stack.daemon.last_snapshot.mode is Mode.DELIVER or None
-        await stack.watch.until(outside_or_done)
-    assert out == []
-    modes = [m.transition.to_mode for m in stack.watch.marks]
-    assert {Mode.SLINGSHOT, Mode.PROJECTILE, Mode.SEARCH, Mode.RETURN} <= set(modes) and Mode.ESTOP not in modes
+        assert await fly_to_deliver_in_a_draft(stack) == []
     fence = geofence(stack.sim.config.arena).shrunk(-1e-5)
     assert all(fence.contains(world(ned_of(m))) for m in stack.peer.messages(SETPOINT))

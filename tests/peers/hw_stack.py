@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import asyncio
 import contextlib
+import math
 from collections.abc import AsyncIterator, Awaitable, Callable
 from contextlib import AbstractAsyncContextManager
 from dataclasses import dataclass, field
@@ -22,6 +23,8 @@ from slingdrone_server.outputs.base import NullObserver
 from slingdrone_server.runtime.clock import SimClock
 from slingdrone_server.runtime.daemon import Daemon
 from slingdrone_server.runtime.sim_master import SimMaster
+from slingdrone_server.core.geometry import Vec3
+from slingdrone_server.core.safety import arena_box
 from slingdrone_server.core.snapshot import Mode
 from slingdrone_server.runtime.stack import SimStack
 from slingdrone_server.sim.loop import SimWorld
@@ -166,3 +169,29 @@ async def unspoilt_run(
                 return
         tried.append(stack.watch.reasons())
     raise AssertionError(f"spoilt before the fault in {ATTEMPTS} runs: {tried}")
+
+
+DRAFT_N = 0.02  # 6 % of the 34 g drone's weight: a draft the controller can fight, not a storm
+FLIGHT_MODES_IN_DRAFT = {Mode.SLINGSHOT, Mode.PROJECTILE, Mode.SEARCH, Mode.RETURN}
+
+
+async def fly_to_deliver_in_a_draft(stack: HwStack) -> list[Vec3]:
+    """From now (HOVER) to DELIVER with a steady draft toward the scene's first object; the
+    drone's true positions that came within 5 cm of the arena's walls (none, if it held)."""
+    p_des = stack.sim.config.slingshot.hover_m
+    ball = next(iter(stack.sim.world.objects.values()))
+    dx, dy = ball[0] - p_des[0], ball[1] - p_des[1]
+    n = math.hypot(dx, dy)
+    stack.sim.world.gust.bias_n = (DRAFT_N * dx / n, DRAFT_N * dy / n, 0.0)
+    inside = arena_box(stack.sim.config.arena).shrunk(0.05)
+    out: list[Vec3] = []
+
+    def outside_or_done() -> bool | None:
+        p = stack.sim.world.drone_position_m
+        if not inside.contains(p):
+            out.append(p)
+        return stack.daemon.last_snapshot is not None and stack.daemon.last_snapshot.mode is Mode.DELIVER or None
+    await stack.watch.until(outside_or_done)
+    modes = {m.transition.to_mode for m in stack.watch.marks}
+    assert FLIGHT_MODES_IN_DRAFT <= modes and Mode.ESTOP not in modes, stack.watch.reasons()
+    return out

@@ -1,4 +1,5 @@
-"""Two guards around cflib's memory module, whose write lock can be left held forever.
+"""Two guards around cflib's memory module, whose write lock can be left held forever, and a
+close that does not race cflib's ping thread.
 
 cflib's ``Memory`` (0.1.x, ``cflib/crazyflie/mem/__init__.py``) takes ``_write_requests_lock``
 in ``_handle_chan_write`` on cflib's packet thread, then:
@@ -19,6 +20,12 @@ resets the memory list, and the link does both itself (``TrajectoryUpload.interr
 and close; a new ``Crazyflie`` on every connect). Both read cflib's private memory state;
 ``tests/integration/test_crazyflie_cflib_hazards.py`` drives each hazard through real cflib,
 so a cflib release that renames it fails there, not on a vehicle.
+
+The close: cflib's link statistics ping every 0.1 s on their own thread. ``close_link`` closes
+the driver's socket while that thread runs; its next ping fails, the link-error callback runs
+``disconnected`` on the ping thread, whose handler joins the ping thread: RuntimeError, a
+traceback in the operator's terminal at every shutdown (seen under load). :func:`close_link`
+stops the statistics first.
 """
 
 from __future__ import annotations
@@ -50,3 +57,9 @@ def guard_memory(cf: Crazyflie, on_stray_ack: Callable[[], None]) -> None:
     cf.remove_port_callback(CRTPPort.MEM, handle)
     cf.add_port_callback(CRTPPort.MEM, screened)
     cf.disconnected.remove_callback(mem._disconnected)
+
+
+def close_link(cf: Crazyflie) -> None:
+    """``cf.close_link()`` after the ping thread has stopped (blocking: run on the bridge)."""
+    cf.link_statistics.stop()  # joins the ping thread; the close's own stop() is then a no-op
+    cf.close_link()

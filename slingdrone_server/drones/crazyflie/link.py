@@ -48,7 +48,7 @@ from ..checks import EstopLatch, check_trajectory
 from ..watchdog import SilenceWatch
 from . import cflib_edge
 from .bridge import Bridge, settle
-from .cflib_guards import guard_memory
+from .cflib_guards import close_link, guard_memory
 from .convert import (
     ATTITUDE_BLOCK,
     ATTITUDE_VARS,
@@ -378,7 +378,7 @@ class CrazyflieLink:
     async def _close_cflib(self, cf: Crazyflie, bridge: Bridge) -> None:
         """``close_link``, waited for at most CLOSE_TIMEOUT_S: a close never hangs the daemon."""
         try:
-            await asyncio.wait_for(bridge.run(cf.close_link), CLOSE_TIMEOUT_S)
+            await asyncio.wait_for(bridge.run(close_link, cf), CLOSE_TIMEOUT_S)
         except TimeoutError:
             self.stats.close_timeouts += 1
             log.error("%s: cflib did not close the link within %s s; its threads are abandoned "
