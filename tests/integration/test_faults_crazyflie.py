@@ -16,7 +16,6 @@ import contextlib
 import dataclasses
 import functools
 import math
-import re
 import signal
 from collections.abc import AsyncIterator, Awaitable, Callable
 from pathlib import Path
@@ -29,8 +28,8 @@ from slingdrone_server.core.slingshot.rules import STALE_LAND_FACTOR
 from slingdrone_server.core.snapshot import Mode
 from slingdrone_server.core.safety import geofence
 from slingdrone_server.core.vehicle import EmergencyStop, ExternalPose, FlyTrajectory, GoTo, Land, Stop, Telemetry
-from slingdrone_server.recording.replay import ReplayOptions, replay_file
-from tests.integration.test_faults_signals import serving
+from slingdrone_server.sim.loop import SimWorld
+from tests.integration.test_faults_signals import SIGNAL_IN_EVERY_MODE, serve_signalled
 from tests.integration.test_faults_sim import fault, one_frame_jump
 from tests.integration.test_hw_crazyflie_scenario import (
     assert_notify_before_every_hl,
@@ -39,9 +38,10 @@ from tests.integration.test_hw_crazyflie_scenario import (
     is_extpos,
 )
 from tests.peers import crtp_codec as c
-from tests.peers.crtp_peer import ReceivedPacket
+from tests.peers.crtp_peer import CrtpPeer, ReceivedPacket
 from tests.peers.hw_stack import HwStack, entered_unspoilt, fly_to_deliver_in_a_draft, unspoilt_run
 from tests.peers.scenario_watch import WAIT_S, Mark
+from tests.peers.sim_vehicle import SimVehicle
 
 SPEED = 2.0  # at 2.5× or 3× a loaded 2-core machine starves the loop: spurious mocap/telemetry-stale holds
 PLAN_MODES = (Mode.PROJECTILE, Mode.SEARCH, Mode.RETURN)  # flying an uploaded plan
@@ -80,7 +80,7 @@ def assert_held_then_landed(
     marks = stack.watch.marks
     i = next(k for k in range(since, len(marks)) if marks[k].transition.reason.startswith(why))
     went_on = [m.transition.to_mode for m in marks[since:i]]
-    assert set(went_on) <= set(PLAN_MODES), stack.watch.modes(since - 1)
+    assert set(went_on) <= set(PLAN_MODES), stack.watch.reasons()[since - 1:]
     hold, land = marks[i], marks[i + 1]
     assert (hold.transition.from_mode, hold.transition.to_mode) == ((went_on or [mode])[-1], Mode.HOVER)
     assert hold.transition.reason.endswith("holding")
@@ -171,8 +171,7 @@ def test_a_silent_radio_holds_then_lands_by_the_stale_telemetry_rule(mode: Mode)
     stack = run.stack
     _hold, land = assert_held_then_landed(
         stack, run.since, mode, "telemetry stale", stack.sim.config.safety.telemetry_stale_s, radio=False)
-    # at 2× the land comes about when cflib's 1 s (wall) timeout does: its HL land may or may not
-    # reach the (deaf) radio; nothing that moves goes after it
+    # the link was lost (1 s, wall) before the land (4 × the limit): nothing that moves goes after it
     assert motion_after(stack, land) == []
     assert Mode.ESTOP not in [m.transition.to_mode for m in stack.watch.marks[run.since:]]
 
@@ -325,34 +324,23 @@ async def test_a_steady_draft_through_a_whole_flight_keeps_the_crazyflie_in_the_
         fence.contains(evaluate(plan, plan.duration_s * k / 20)[0]) for plan in plans for k in range(21))
 
 
-# ----- SIGINT: the real `slingdrone serve` flying the simulator inside the CRTP peer -----
+# ----- SIGINT/SIGTERM: the real `slingdrone serve` flying the simulator inside the CRTP peer -----
 
-@fault("SIGINT/SIGTERM mid-flight", "crazyflie", "HOVER")
-def test_sigint_makes_serve_land_the_crazyflie_with_an_hl_land_close_and_exit_130(
-    tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
+@fault("SIGINT/SIGTERM mid-flight", "crazyflie", "HOVER", "SLINGSHOT", "PROJECTILE", "SEARCH", "RETURN")
+@pytest.mark.parametrize("sig, mode", SIGNAL_IN_EVERY_MODE)
+def test_a_signal_makes_serve_land_the_crazyflie_with_one_hl_land_close_and_exit_128_plus_n(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, sig: signal.Signals, mode: str,
 ) -> None:
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))  # serve's cflib TOC cache, not the home one
-    asyncio.run(serve_signalled_in_hover(tmp_path))  # sync: serve runs at real time in its own process
+    asyncio.run(serve_signalled(tmp_path, sig, mode, "crazyflie", one_hl_land_flown))  # sync: serve runs in its own process
 
 
-async def serve_signalled_in_hover(tmp_path: Path) -> None:
-    async with serving(tmp_path, "crazyflie") as (serve, sim, vehicle, peer):
-        await asyncio.to_thread(serve.wait_for, r" TAKEOFF -> HOVER: ")
-        serve.proc.send_signal(signal.SIGINT)
-        code = await asyncio.to_thread(serve.finish)
-    out = "".join(serve.lines)
-    assert code == 130 and "Traceback" not in out, out
-    landing = serve.transitions()[-2:]
-    assert landing[0][:2] == ("HOVER", "LANDING") and landing[0][2].startswith("land: requested"), landing
-    assert landing[1][:2] == ("LANDING", "IDLE"), landing
-    assert re.search(r"serve stopped \(SIGINT\): drone landed \(was HOVER, now IDLE\); recording closed: "
-                     r".*serve\.mcap \(\d+ records\); link closed; exit 130", out), out
-    # one HL land over cflib, after a notify-setpoint-stop, and nothing that moves after it; executed
+def one_hl_land_flown(sim: SimWorld, vehicle: SimVehicle, peer: CrtpPeer) -> None:
+    """One HL land over cflib, after a notify-setpoint-stop, nothing that moves after it (a plan
+    being flown is overridden); executed: on the floor."""
     land_cmd = Land(sim.config.drone.land_duration_s)
     hl = hl_commands(peer.packets)
     assert hl.count(land_cmd) == 1 and not [cmd for cmd in hl[hl.index(land_cmd):] if not isinstance(cmd, (Land, Stop))]
     assert_notify_before_every_hl(peer.packets)
     assert land_cmd in [cmd for _, cmd in vehicle.log.applied]
     assert sim.world.drone_position_m[2] < 0.05
-    replayed = (await replay_file(tmp_path / "serve.mcap", ReplayOptions())).summary()
-    assert not replayed["source"]["truncated"] and replayed["recording"]["transitions_match"]

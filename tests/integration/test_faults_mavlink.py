@@ -167,7 +167,7 @@ async def test_low_battery_lands_with_one_nav_land(mode: Mode) -> None:
 @pytest.mark.parametrize("mode", DEEP, ids=lambda m: m.name)
 async def test_a_silent_peer_holds_tries_nav_land_and_the_link_is_lost(mode: Mode) -> None:
     """Nothing answers: hold, NAV_LAND resent unanswered until the HEARTBEAT watchdog (wall
-    clock: SPEED × 2.5 s on the daemon's) declares the link lost. The hold goes out first; with
+    clock: 2.5 s × SPEED, see ``mavlink_stack``) declares the link lost. The hold goes out first; with
     the gripper closed (SEARCH, RETURN after a pick) it stays closed: no DO_GRIPPER release (a
     COMMAND_LONG that would wait 3 × 0.5 s for an ACK) before the land, no object dropped mid-air."""
     async with stack_in(mode) as (stack, fault_s):

@@ -3,7 +3,8 @@
 Real processes get real signals in the mode under test (read from their ``-v`` transition
 log): `slingdrone demo` (sim link, at twice real time so the runs stay short), and
 `slingdrone serve` flying the simulator inside a MAVLink peer that runs in this test's loop
-(its Vicon datagrams sent to serve's mocap port, the take-off asked for through the feed).
+or a CRTP peer that runs in this test's loop (its Vicon datagrams sent to serve's mocap port,
+the take-off asked for through the feed).
 A second signal forces the exit at once. What they promise is read from the process's
 output, its exit status, the packets the peer received and the recording (replayed).
 """
@@ -23,7 +24,7 @@ import subprocess
 import sys
 import threading
 import time
-from collections.abc import AsyncIterator
+from collections.abc import AsyncIterator, Callable
 from pathlib import Path
 from typing import Any
 
@@ -184,14 +185,17 @@ async def take_off_through_the_feed(feed_url: str) -> None:
             await asyncio.sleep(0.2)
 
 
-@fault("SIGINT/SIGTERM mid-flight", "mavlink", "HOVER", "SLINGSHOT", "RETURN")
-@pytest.mark.parametrize("sig, mode", [
-    (signal.SIGTERM, "HOVER"), (signal.SIGINT, "SLINGSHOT"), (signal.SIGTERM, "RETURN"),
-])
+# A signal in each mode, SIGINT and SIGTERM taking turns (both reach the same handler).
+SIGNAL_IN_EVERY_MODE = [(signal.SIGTERM, "HOVER"), (signal.SIGINT, "SLINGSHOT"), (signal.SIGINT, "PROJECTILE"),
+                        (signal.SIGTERM, "SEARCH"), (signal.SIGTERM, "RETURN")]
+
+
+@fault("SIGINT/SIGTERM mid-flight", "mavlink", "HOVER", "SLINGSHOT", "PROJECTILE", "SEARCH", "RETURN")
+@pytest.mark.parametrize("sig, mode", SIGNAL_IN_EVERY_MODE)
 def test_a_signal_makes_serve_land_the_vehicle_close_and_exit_128_plus_n(
     tmp_path: Path, sig: signal.Signals, mode: str,
 ) -> None:
-    asyncio.run(serve_signalled(tmp_path, sig, mode))  # sync: the matrix check reads plain defs
+    asyncio.run(serve_signalled(tmp_path, sig, mode, "mavlink", assert_one_nav_land_flown))  # sync: the matrix check reads plain defs
 
 
 @contextlib.asynccontextmanager
@@ -235,9 +239,13 @@ def assert_one_nav_land_flown(sim: SimWorld, vehicle: SimVehicle, peer: MavlinkP
     assert sim.world.drone_position_m[2] < 0.05
 
 
-async def serve_signalled(tmp_path: Path, sig: signal.Signals, mode: str) -> None:
-    """serve flies the grab scenario (real time: serve's clock is the loop's) until ``mode``."""
-    async with serving(tmp_path) as (serve, sim, vehicle, peer):
+async def serve_signalled(
+    tmp_path: Path, sig: signal.Signals, mode: str, link: str,
+    landed: Callable[[SimWorld, SimVehicle, Any], None],
+) -> None:
+    """serve flies the grab scenario over ``link`` (real time: serve's clock is the loop's) until
+    ``mode``, is signalled, lands (``landed`` checks what the peer got), closes and exits."""
+    async with serving(tmp_path, link) as (serve, sim, vehicle, peer):
         await asyncio.to_thread(serve.wait_for, rf" -> {mode}: ")
         serve.proc.send_signal(sig)
         code = await asyncio.to_thread(serve.finish)
@@ -254,7 +262,7 @@ async def serve_signalled(tmp_path: Path, sig: signal.Signals, mode: str) -> Non
     landing = serve.transitions()[-2:]
     assert landing[0][:2] == (was, "LANDING") and landing[0][2].startswith("land: requested"), landing
     assert landing[1][:2] == ("LANDING", "IDLE"), landing
-    assert_one_nav_land_flown(sim, vehicle, peer)
+    landed(sim, vehicle, peer)
     replayed = (await replay_file(tmp_path / "serve.mcap", ReplayOptions())).summary()
     assert not replayed["source"]["truncated"] and replayed["recording"]["transitions_match"]
     assert [(t["from"], t["to"]) for t in replayed["recording"]["transitions"]][-2:] == [

@@ -79,15 +79,18 @@ LOAD_HEADROOM = 2.0  # a shared 2-core CI machine (Chromium in the other worker)
 
 
 def paced_config(cfg: SlingDroneConfig, speed: float) -> SlingDroneConfig:
-    """``cfg`` with its mocap-stale limit stretched by ``speed`` × :data:`LOAD_HEADROOM`.
+    """``cfg`` with its staleness limits stretched by ``speed``, mocap's by :data:`LOAD_HEADROOM`
+    more.
 
-    The limit is a wall-clock promise (0.25 s without a frame holds): at ``speed`` × the wall
-    clock one loop stall ages mocap ``speed`` times as much, and a loaded CI machine stalls more
-    than a lab PC, so an unscaled limit holds flights that no fault touched. Tests that check
-    the stale rules read the limit back from the config. The telemetry limit stays as it is:
-    it must stay below cflib's wall-clock 1 s link timeout for the stale rule to be the one
-    that acts on a silent radio."""
-    return replace(cfg, "safety.mocap_stale_s", cfg.safety.mocap_stale_s * speed * LOAD_HEADROOM)
+    A limit is a wall-clock promise (0.25 s without a frame holds): at ``speed`` × the wall
+    clock one loop stall ages an input ``speed`` times as much, and a loaded CI machine stalls
+    more than a lab PC, so unscaled limits hold flights that no fault touched. Stretched by
+    ``speed`` the telemetry limit keeps its production order against the links' wall-clock
+    timeouts (Crazyflie: hold 0.5 s, link lost 1 s, land 2 s). Tests that check the stale
+    rules read the limits back from the config."""
+    safety = cfg.safety
+    cfg = replace(cfg, "safety.mocap_stale_s", safety.mocap_stale_s * speed * LOAD_HEADROOM)
+    return replace(cfg, "safety.telemetry_stale_s", safety.telemetry_stale_s * speed)
 
 
 @contextlib.asynccontextmanager
@@ -156,9 +159,8 @@ async def unspoilt_run(
 ) -> AsyncIterator[tuple[HwStack, T]]:
     """A running stack on which ``reach`` got where the fault starts (what it gave: not None).
 
-    At 2× the wall clock a loaded machine stalling the loop for 1/2 of a staleness limit (the
-    0.5 s telemetry limit; mocap's is stretched, :func:`paced_config`) makes the core hold or
-    land. A run spoilt so before the fault is not the one under test and starts afresh (at most
+    Even with the limits stretched (:func:`paced_config`) a loaded machine can stall the loop
+    long enough to make the core hold or land. A run spoilt so before the fault is not the one under test and starts afresh (at most
     ATTEMPTS runs); the fault phase, the body of the ``async with``, is never repeated."""
     tried = []
     for _ in range(ATTEMPTS):
