@@ -39,7 +39,7 @@ from tests.integration.test_hw_crazyflie_scenario import (
 )
 from tests.peers import crtp_codec as c
 from tests.peers.crtp_peer import CrtpPeer, ReceivedPacket
-from tests.peers.hw_stack import HwStack, entered_unspoilt, fly_to_deliver_in_a_draft, unspoilt_run
+from tests.peers.hw_stack import HwStack, entering, fly_to_deliver_in_a_draft
 from tests.peers.scenario_watch import WAIT_S, Mark
 from tests.peers.sim_vehicle import SimVehicle
 
@@ -56,12 +56,8 @@ modes = functools.partial(pytest.mark.parametrize, "mode", ids=lambda m: m.name)
 async def flying(mode: Mode) -> AsyncIterator[tuple[HwStack, int]]:
     """The stack as it enters ``mode`` (its plan, if any, being uploaded): (stack, next mark).
     A run spoilt before (a loaded machine's stall) starts afresh."""
-    async def entered(stack: HwStack) -> int | None:
-        hit = await entered_unspoilt(stack, mode)
-        return None if hit is None else stack.watch.marks.index(hit) + 1
-
-    async with unspoilt_run(lambda: crazyflie_stack(SPEED), entered) as run:
-        yield run
+    async with entering(lambda: crazyflie_stack(SPEED), mode) as (stack, entered):
+        yield stack, stack.watch.marks.index(entered) + 1
 
 
 def motion_after(stack: HwStack, mark: Mark) -> list[object]:

@@ -39,6 +39,7 @@ from tests.peers.hw_stack import (
     grab_config,
     hw_stack,
     inject_landing_fault,
+    entering,
     paced_config,
 )
 from tests.peers.sim_vehicle import SimVehicle
@@ -179,9 +180,8 @@ async def test_grab_scenario_flies_through_cflib_and_the_crtp_peer() -> None:
 # ----- faults -----
 
 async def test_silent_peer_holds_then_lands_by_the_stale_telemetry_rule() -> None:
-    async with crazyflie_stack() as stack:
+    async with entering(crazyflie_stack, Mode.PROJECTILE) as (stack, fly):
         watch = stack.watch
-        fly = await watch.reach(Mode.PROJECTILE)
         # in flight: silence mid-upload would stall the command lane for the upload's 5 s timeout
         await stack.peer.wait_for(is_hl(c.HL_START_TRAJECTORY_2), since=fly.n_packets, timeout_s=WAIT_S)
         mark = len(stack.peer.packets)
@@ -209,9 +209,8 @@ async def test_silent_peer_holds_then_lands_by_the_stale_telemetry_rule() -> Non
 
 async def test_silent_peer_in_hover_lands_by_the_stale_telemetry_rule() -> None:
     """In HOVER nothing is held: cflib's link is lost after 1 s, LANDING comes at 4 × 0.5 s."""
-    async with crazyflie_stack() as stack:
+    async with entering(crazyflie_stack, Mode.HOVER) as (stack, hover):
         watch = stack.watch
-        hover = await watch.reach(Mode.HOVER)
         stack.peer.silent = True
         land = await watch.reach(Mode.LANDING, since=watch.marks.index(hover))
     assert land.transition.from_mode is Mode.HOVER
@@ -223,9 +222,8 @@ async def test_silent_peer_in_hover_lands_by_the_stale_telemetry_rule() -> None:
 
 
 async def test_mocap_blackout_holds_then_lands_with_the_packets_to_prove_it() -> None:
-    async with crazyflie_stack() as stack:
+    async with entering(crazyflie_stack, Mode.PROJECTILE) as (stack, fly):
         watch = stack.watch
-        fly = await watch.reach(Mode.PROJECTILE)
         stack.master.mocap_paused = True
         hold = await watch.reach(Mode.HOVER, since=watch.marks.index(fly))
         land = await watch.reach(Mode.LANDING, since=watch.marks.index(hold))
@@ -251,9 +249,8 @@ async def test_mocap_blackout_holds_then_lands_with_the_packets_to_prove_it() ->
 
 @pytest.mark.parametrize("mode", [Mode.HOVER, Mode.SLINGSHOT])
 async def test_seventy_degree_roll_in_telemetry_is_an_estop_packet_with_no_hl_after(mode: Mode) -> None:
-    async with crazyflie_stack() as stack:
+    async with entering(crazyflie_stack, mode) as (stack, _):
         watch = stack.watch
-        await watch.reach(mode)
         stack.peer.roll_override_deg = 70.0
         estop = await watch.reach(Mode.ESTOP)
         got = await stack.peer.wait_for(lambda p: p.port == c.PORT_SUPERVISOR, timeout_s=WAIT_S)
@@ -272,9 +269,8 @@ async def test_seventy_degree_roll_in_telemetry_is_an_estop_packet_with_no_hl_af
 @pytest.mark.parametrize("fault", LANDING_FAULTS)
 async def test_in_hover_a_low_battery_or_a_mocap_blackout_lands_with_an_hl_land(fault: str) -> None:
     """In HOVER there is nothing to hold: straight to LANDING, one HL land, no motion after it."""
-    async with crazyflie_stack() as stack:
+    async with entering(crazyflie_stack, Mode.HOVER) as (stack, hover):
         watch = stack.watch
-        hover = await watch.reach(Mode.HOVER)
         reason = inject_landing_fault(stack, fault)
         land = await watch.reach(Mode.LANDING, since=watch.marks.index(hover))
         await stack.peer.wait_for_command(Land, timeout_s=WAIT_S)

@@ -35,6 +35,7 @@ from tests.peers.hw_stack import (
     grab_config,
     hw_stack,
     inject_landing_fault,
+    entering,
     paced_config,
 )
 from tests.peers.sim_vehicle import SimVehicle
@@ -241,9 +242,8 @@ def assert_grip_and_delivery(stack: HwStack, deliver: Mark, taken: Mark) -> None
 # ----- faults -----
 
 async def test_silent_peer_holds_then_tries_nav_land_until_the_link_is_lost() -> None:
-    async with mavlink_stack() as stack:
+    async with entering(mavlink_stack, Mode.PROJECTILE) as (stack, fly):
         watch, peer = stack.watch, stack.peer
-        fly = await watch.reach(Mode.PROJECTILE)
         await within(peer.wait_until(
             lambda: [m for m in after(stack, fly, SETPOINT) if m.fields["type_mask"] == MOVING_MASK]))
         peer.silent = True  # a dead radio: no HEARTBEAT, no telemetry, nothing executed or ACKed
@@ -277,9 +277,8 @@ async def test_silent_peer_holds_then_tries_nav_land_until_the_link_is_lost() ->
 
 
 async def test_mocap_blackout_holds_then_lands_with_nav_land() -> None:
-    async with mavlink_stack() as stack:
+    async with entering(mavlink_stack, Mode.PROJECTILE) as (stack, fly):
         watch = stack.watch
-        fly = await watch.reach(Mode.PROJECTILE)
         stack.master.mocap_paused = True
         hold = await watch.reach(Mode.HOVER, since=watch.marks.index(fly))
         land = await watch.reach(Mode.LANDING, since=watch.marks.index(hold))
@@ -305,9 +304,8 @@ async def test_mocap_blackout_holds_then_lands_with_nav_land() -> None:
 
 @pytest.mark.parametrize("mode", [Mode.HOVER, Mode.SLINGSHOT])
 async def test_seventy_degree_roll_is_a_force_disarm_with_no_setpoint_after(mode: Mode) -> None:
-    async with mavlink_stack() as stack:
+    async with entering(mavlink_stack, mode) as (stack, _):
         watch = stack.watch
-        await watch.reach(mode)
         stack.peer.roll_override_deg = 70.0
         estop = await watch.reach(Mode.ESTOP)
         disarms = await within(stack.peer.wait_until(
@@ -329,9 +327,8 @@ async def test_seventy_degree_roll_is_a_force_disarm_with_no_setpoint_after(mode
 @pytest.mark.parametrize("fault", LANDING_FAULTS)
 async def test_in_hover_a_low_battery_or_a_mocap_blackout_lands_with_one_nav_land(fault: str) -> None:
     """In HOVER there is nothing to hold: straight to LANDING, one NAV_LAND, no set-point after it."""
-    async with mavlink_stack() as stack:
+    async with entering(mavlink_stack, Mode.HOVER) as (stack, hover):
         watch = stack.watch
-        hover = await watch.reach(Mode.HOVER)
         reason = inject_landing_fault(stack, fault)
         land = await watch.reach(Mode.LANDING, since=watch.marks.index(hover))
         nav_land = await within(stack.peer.wait_until(lambda: stack.peer.commands(mav2.MAV_CMD_NAV_LAND)))
@@ -345,9 +342,8 @@ async def test_in_hover_a_low_battery_or_a_mocap_blackout_lands_with_one_nav_lan
 
 async def test_silent_peer_in_hover_lands_by_the_stale_telemetry_rule_until_the_link_is_lost() -> None:
     """In HOVER nothing is held: 4 × 0.5 s of silence → LANDING; NAV_LAND goes unanswered."""
-    async with mavlink_stack() as stack:
+    async with entering(mavlink_stack, Mode.HOVER) as (stack, hover):
         watch, peer = stack.watch, stack.peer
-        hover = await watch.reach(Mode.HOVER)
         peer.silent = True
         land = await watch.reach(Mode.LANDING, since=watch.marks.index(hover))
         await watch.until(lambda: stack.daemon.stats.link_lost or None)

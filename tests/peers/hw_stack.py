@@ -173,6 +173,15 @@ async def unspoilt_run(
     raise AssertionError(f"spoilt before the fault in {ATTEMPTS} runs: {tried}")
 
 
+@contextlib.asynccontextmanager
+async def entering(
+    make_stack: Callable[[], AbstractAsyncContextManager[HwStack]], mode: Mode,
+) -> AsyncIterator[tuple[HwStack, Mark]]:
+    """A stack as its flight enters ``mode`` unspoilt, and that transition (see :func:`unspoilt_run`)."""
+    async with unspoilt_run(make_stack, lambda stack: entered_unspoilt(stack, mode)) as run:
+        yield run
+
+
 DRAFT_N = 0.02  # 6 % of the 34 g drone's weight: a draft the controller can fight, not a storm
 FLIGHT_MODES_IN_DRAFT = {Mode.SLINGSHOT, Mode.PROJECTILE, Mode.SEARCH, Mode.RETURN}
 

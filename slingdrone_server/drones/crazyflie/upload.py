@@ -4,15 +4,19 @@ cflib's ``write_data`` answers through callbacks on its threads; the link waits 
 The wait ends with the answer, after ``UPLOAD_TIMEOUT_S`` (LinkLost: cflib keeps a stuck write
 at the head of its queue, so later uploads would hang too), or at once when :meth:`interrupt`
 is called — by an emergency stop, a newer command, or the link's loss — so nothing ever waits
-behind an upload that a silent Crazyflie will not answer.
+behind an upload that a silent Crazyflie will not answer. A timeout handled far past its
+deadline proves nothing (the process was suspended: the answer may sit unread in the socket),
+so it waits once more, as the link's silence watchdog does (``drones/watchdog.py``).
 """
 
 from __future__ import annotations
 
 import asyncio
+from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 from ...errors import CommandRejected, LinkError, LinkLost
+from ..watchdog import SilenceWatch
 from .bridge import Bridge, settle
 from .convert import POLY4D_BYTES
 
@@ -58,11 +62,29 @@ class TrajectoryUpload:
 
         self._waiting = done
         try:
-            async with asyncio.timeout(UPLOAD_TIMEOUT_S):  # start_write too: cflib may block it
-                await self._bridge.run(start_write)
-                await done
-        except TimeoutError:
-            raise LinkLost(f"{self._uri}: trajectory upload unanswered for {UPLOAD_TIMEOUT_S} s") from None
+            await self._answered(start_write, done)
         finally:
             self._waiting = None
             done.cancel()  # a late answer then settles nothing
+
+    async def _answered(self, start_write: Callable[[], None], done: asyncio.Future[None]) -> None:
+        """``start_write`` (cflib may block it) then ``done``, within UPLOAD_TIMEOUT_S of silence."""
+        loop = self._bridge.loop
+        watch = SilenceWatch(self._uri)
+        work = loop.create_task(self._start_then(start_write, done))
+        deadline_s = loop.time() + UPLOAD_TIMEOUT_S
+        try:
+            while True:
+                try:
+                    return await asyncio.wait_for(asyncio.shield(work), max(0.0, deadline_s - loop.time()))
+                except TimeoutError:
+                    now_s = loop.time()
+                    if watch.proven(deadline_s, now_s):
+                        raise LinkLost(f"{self._uri}: trajectory upload unanswered for {UPLOAD_TIMEOUT_S} s") from None
+                    deadline_s = now_s + UPLOAD_TIMEOUT_S
+        finally:
+            work.cancel()
+
+    async def _start_then(self, start_write: Callable[[], None], done: asyncio.Future[None]) -> None:
+        await self._bridge.run(start_write)
+        await done
