@@ -155,12 +155,15 @@ def _xy_m(a: tuple[float, float, float], b: tuple[float, float, float]) -> float
     return math.hypot(a[0] - b[0], a[1] - b[1])
 
 
+GRAB_ATTEMPTS = 10  # 20+ through the real daemon and UDP: test_demo_headless.py; 200: bench outcome
+
+
 async def test_grab_scenario_brings_back_the_aimed_object() -> None:
     loop = GrabLoop(scenario("grab"))
     user = loop.sim.user
     assert isinstance(user, ScriptedUser)
     await loop.start()
-    await loop.run_until(lambda: len(user.attempts) >= 20, limit_s=1200.0)
+    await loop.run_until(lambda: len(user.attempts) >= GRAB_ATTEMPTS, limit_s=60.0 * GRAB_ATTEMPTS)
     summary = user.summary()
     aim_errors = [_xy_m(f.predicted_end_m, f.object_m) for f in loop.flights]
     flight_errors = [_xy_m(f.reached_m, f.predicted_end_m) for f in loop.flights if f.reached_m]
@@ -170,10 +173,10 @@ async def test_grab_scenario_brings_back_the_aimed_object() -> None:
         f"vs predicted end mean {sum(flight_errors) / len(flight_errors):.3f} "
         f"max {max(flight_errors):.3f} m"
     )
-    assert summary["attempts"] == 20
-    assert summary.get("success", 0) >= 18
+    assert summary["attempts"] == GRAB_ATTEMPTS
+    assert summary.get("success", 0) >= 0.9 * GRAB_ATTEMPTS
     on_target = [f for f in loop.flights if f.predicted_object == f.target]
-    assert len(on_target) >= 18  # the frozen trajectory ended on the object that was aimed at
+    assert len(on_target) >= 0.9 * GRAB_ATTEMPTS  # the frozen trajectory ended on the object that was aimed at
     radius_m = loop.config.grab.object_radius_m
     assert all(_xy_m(f.predicted_end_m, f.object_m) <= radius_m + 1e-6 for f in on_target)
     assert all(e < loop.config.grab.pick_radius_m for e in flight_errors)  # flew where it showed

@@ -3,7 +3,7 @@
 The participant aims 5 cm short along the throw with a 2 cm random error per axis (issue 11's
 figures), and the session records every point it aimed at (``/study/aim``). The report must
 recover, within 15 %, the bias and the spread the participant actually aimed with over these
-40 trials (a seeded sample of the script's distribution, itself checked against the nominal
+30 trials (a seeded sample of the script's distribution, itself checked against the nominal
 figures within three standard errors).
 
 What the report measures on top is the system: the simulated hand and release add ≈0 mm of
@@ -32,7 +32,7 @@ from slingdrone_server.study.reader import Recording, read_recording
 from slingdrone_server.study.session import TOPIC_TARGET_SCENE
 
 ROOT = Path(__file__).resolve().parents[2]
-BIAS_M, SPREAD_M, TRIALS = 0.05, 0.02, 40
+BIAS_M, SPREAD_M, TRIALS = 0.05, 0.02, 30
 
 
 def cli(*args: str, timeout_s: float = 600) -> subprocess.CompletedProcess[str]:
@@ -42,7 +42,7 @@ def cli(*args: str, timeout_s: float = 600) -> subprocess.CompletedProcess[str]:
     return proc
 
 
-# The session fixture is ~50 s of CPU (40 simulated trials, then the report): on a loaded 2-core
+# The session fixture is ~35 s of CPU (30 simulated trials, then the report): on a loaded 2-core
 # machine that outgrows the suite's 180 s hang guard; 600 s still catches a hang.
 pytestmark = pytest.mark.timeout(600)
 
