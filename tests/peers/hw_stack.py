@@ -17,15 +17,15 @@ from dataclasses import dataclass, field
 from typing import Any, TypeVar
 
 from slingdrone_server.config import SlingDroneConfig, replace
+from slingdrone_server.core.geometry import Vec3
+from slingdrone_server.core.safety import arena_box
+from slingdrone_server.core.snapshot import Mode
 from slingdrone_server.core.vehicle import DroneCommand
 from slingdrone_server.drones.base import make_link
 from slingdrone_server.outputs.base import NullObserver
 from slingdrone_server.runtime.clock import SimClock
 from slingdrone_server.runtime.daemon import Daemon
 from slingdrone_server.runtime.sim_master import SimMaster
-from slingdrone_server.core.geometry import Vec3
-from slingdrone_server.core.safety import arena_box
-from slingdrone_server.core.snapshot import Mode
 from slingdrone_server.runtime.stack import SimStack
 from slingdrone_server.sim.loop import SimWorld
 from tests.peers.scenario_watch import Mark, ModeWatch
@@ -160,8 +160,9 @@ async def unspoilt_run(
     """A running stack on which ``reach`` got where the fault starts (what it gave: not None).
 
     Even with the limits stretched (:func:`paced_config`) a loaded machine can stall the loop
-    long enough to make the core hold or land. A run spoilt so before the fault is not the one under test and starts afresh (at most
-    ATTEMPTS runs); the fault phase, the body of the ``async with``, is never repeated."""
+    long enough to make the core hold or land. A run spoilt so before the fault is not the one
+    under test and starts afresh (at most ATTEMPTS runs); the fault phase, the body of the
+    ``async with``, is never repeated."""
     tried = []
     for _ in range(ATTEMPTS):
         async with make_stack() as stack:
