@@ -134,6 +134,8 @@ class SafetyConfig:
     battery_land_v: float = _num(3.1, 0.0, 60.0)
     jump_limit_m: float = _num(0.5, 0.01, 100.0)
     jump_confirm_frames: int = _num(10, 1, 1000)
+    jump_speed_mps: float = _num(3.0, 0.1, 100.0)
+    jump_noise_m: float = _num(0.02, 0.0, 1.0)
     pose_mismatch_m: float = _num(0.10, 0.005, 100.0)
     pose_mismatch_s: float = _num(0.3, 0.0, 10.0)
     fence_plan_margin_m: float = _num(0.05, 0.0, 1.0)
@@ -208,6 +210,7 @@ class SimConfig:
     mocap_late_rate: float = _num(0.002, 0.0, 1.0)
     gust_sigma_n: float = _num(0.00025, 0.0, 10.0)
     physics_rate_hz: float = _num(500.0, 50.0, 10000.0)
+    fuse_extpos: bool = False
     seed: int = 1
     scenario: str = _choice("interactive", "interactive", "grab", "aim")
     objects: tuple[SimObject, ...] = (

@@ -11,9 +11,9 @@ about 5 samples at 100 Hz). Why a windowed fit rather than an alpha-beta filter:
 
 Rejected samples are counted, never raised: non-finite poses, duplicates (same timestamp or
 same frame number), out-of-order samples (older timestamp or older frame number) and, for a
-body with a :class:`JumpGate` (the drone), jumps: a sample farther than the gate's limit from
-the last accepted one is held back unless that position persists for the gate's frame count
-(then it is accepted, the velocity fit restarts, and ``relocated_m`` says by how much).
+body with a :class:`JumpGate` (the drone), jumps: a sample farther from the last accepted one
+than the drone can have flown is held back unless that track persists for the gate's frame
+count (then it is accepted, the velocity fit restarts, and ``relocated_m`` says by how much).
 """
 
 from __future__ import annotations
@@ -49,11 +49,22 @@ class TrackerStats:
 
 @dataclass(frozen=True, slots=True)
 class JumpGate:
-    """A one-frame step of ``limit_m`` or more is a tracking flip, not motion (not fused),
-    unless the new position persists for ``confirm_frames`` samples of the body."""
+    """A step no drone can fly is a tracking flip or a swapped body, not motion (not fused),
+    unless the new track persists for ``confirm_frames`` samples of the body.
+
+    A step is too far when it is ``limit_m`` or more, or more than ``noise_m`` plus
+    ``speed_mps`` times the time it had (at least ``frame_period_s``: two frames read at once
+    after a stall still stand for one frame of motion). The defaults gate by distance alone."""
 
     limit_m: float
     confirm_frames: int
+    speed_mps: float = math.inf
+    noise_m: float = 0.0
+    frame_period_s: float = 0.0
+
+    def reach_m(self, dt_s: float) -> float:
+        """How far the drone can have moved in ``dt_s``: farther is a jump."""
+        return min(self.limit_m, self.noise_m + self.speed_mps * max(dt_s, self.frame_period_s))
 
 
 def least_squares_velocity(times_s: Sequence[float], positions_m: Sequence[Vec3]) -> Vec3:
@@ -114,7 +125,7 @@ class BodyTracker:
         self.rate_window_s = rate_window_s
         self.jump_gate = jump_gate
         self.relocated_m = 0.0  # > 0 only right after a persisting jump was accepted
-        self._pending: tuple[Vec3, int, float] | None = None  # (position, frames, jump) held back
+        self._pending: tuple[Vec3, int, float, float] | None = None  # held back: (position, frames, jump, t_s)
         self.stats = TrackerStats()
         self._window: deque[tuple[float, Vec3]] = deque()  # (t_s, position_m), oldest first
         self._times: deque[float] = deque()  # strictly increasing: accepted samples only
@@ -169,25 +180,29 @@ class BodyTracker:
         return True
 
     def _jumped(self, t_s: float, p: Vec3) -> bool:
-        """True: hold this sample back as a jump. A persisting jump is accepted (False) with
-        the velocity window restarted, so the step is never read as a speed."""
-        gate, last = self.jump_gate, self._pose
-        if last is None or (self._pending is None and t_s - self._last_t_s > self.max_gap_s):
+        """True: hold this sample back as a jump. A sample that continues the held-back track
+        (nearer to it than to the last fused pose, and within its reach) counts toward its
+        persisting; a persisting jump is accepted (False) with the velocity window restarted,
+        so the step is never read as a speed."""
+        gate, last, pending = self.jump_gate, self._pose, self._pending
+        if last is None or (pending is None and t_s - self._last_t_s > self.max_gap_s):
             return False  # first sight, or back after a gap: nothing to compare with
-        limit_sq = gate.limit_m * gate.limit_m
-        if _dist_sq(p, last.position_m) < limit_sq:
+        from_last_sq = _dist_sq(p, last.position_m)
+        frames, jump_m = 1, math.sqrt(from_last_sq)
+        if pending is not None:
+            from_pending_sq = _dist_sq(p, pending[0])
+            if from_pending_sq < from_last_sq and from_pending_sq < gate.reach_m(t_s - pending[3]) ** 2:
+                frames, jump_m = pending[1] + 1, pending[2]
+        if frames == 1 and from_last_sq < gate.reach_m(t_s - self._last_t_s) ** 2:
             self._pending = None  # a glitch of some frames, over
             return False
-        pending = self._pending
-        frames = pending[1] + 1 if pending is not None and _dist_sq(p, pending[0]) < limit_sq else 1
-        jump_m = math.sqrt(_dist_sq(p, last.position_m))
         if frames >= gate.confirm_frames:
             self._pending = None
             self._window.clear()
             self.relocated_m = jump_m
             self.stats.relocated += 1
             return False
-        self._pending = (p, frames, jump_m)
+        self._pending = (p, frames, jump_m, t_s)
         self.stats.jumped += 1
         return True
 

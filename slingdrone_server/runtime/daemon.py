@@ -94,7 +94,7 @@ class Daemon:
             obs.on_frame(frame)
         self.core.feed_mocap(frame.t_s, frame.bodies, frame_number=frame.frame_number)
         drone = frame.bodies.get(self.config.mocap.drone_body)
-        if drone is not None and self.core.drone_fused:  # a gated jump never reaches the vehicle
+        if drone is not None and self.core.pose_for_vehicle:  # no gated jump, no doubted track
             self.sender.submit(ExternalPose(frame.t_s, drone))
         self._send_commands()  # a tilt e-stop, a release's launch: fired on the sample, sent now
 

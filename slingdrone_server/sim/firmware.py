@@ -4,6 +4,8 @@ Takeoff, goto and land are smooth (septic) moves; HoverAt jumps the set-point (a
 set-point, like ``cmd_position``); FlyTrajectory plays the uploaded FlightPlan with position,
 velocity and acceleration feed-forward. EmergencyStop cuts the motors and stays latched:
 every motion command is refused until a new TakeOff (the operator resets the core first).
+Positions are the vehicle's own estimate, as on the real one: the true state, or with
+``fuse_extpos`` the estimate that follows the poses it is sent (:mod:`.estimator`).
 """
 
 from __future__ import annotations
@@ -30,6 +32,7 @@ from ..core.vehicle import (
     TakeOff,
 )
 from ..errors import CommandRejected
+from .estimator import FusedEstimate
 from .profile import ZERO, SmoothMove
 from .quad import Demand
 from .world import World
@@ -97,8 +100,9 @@ def _check(cmd: DroneCommand) -> None:
 class SimFirmware:
     """``apply(t_s, cmd)`` changes what the vehicle does; ``setpoint(t_s)`` says what that is."""
 
-    def __init__(self, world: World) -> None:
+    def __init__(self, world: World, fuse_extpos: bool = False) -> None:
         self._world = world
+        self.fused: FusedEstimate | None = FusedEstimate() if fuse_extpos else None
         self._motors_on = False
         self._latched = False
         self._motion: _Motion = _Hold(world.drone_position_m)
@@ -111,6 +115,12 @@ class SimFirmware:
     def estop_latched(self) -> bool:
         return self._latched
 
+    @property
+    def estimate_m(self) -> Vec3:
+        """Where the vehicle believes it is (what its telemetry reports)."""
+        true_m = self._world.drone_position_m
+        return true_m if self.fused is None else self.fused.of(true_m)
+
     def apply(self, t_s: float, cmd: DroneCommand) -> None:
         """Execute ``cmd`` from ``t_s`` on; raises CommandRejected (never for EmergencyStop)."""
         if isinstance(cmd, EmergencyStop):
@@ -118,7 +128,9 @@ class SimFirmware:
             self._motion = _Hold(self._world.drone_position_m)
             return
         if isinstance(cmd, ExternalPose):
-            return  # the simulated estimator already knows the true state
+            if self.fused is not None and is_finite(cmd.pose.position_m):
+                self.fused.fuse(cmd.pose.position_m, self._world.drone_position_m)
+            return  # else the simulated estimator knows the true state already
         _check(cmd)
         if isinstance(cmd, Grip):
             self._grip_closed = cmd.closed
@@ -132,7 +144,7 @@ class SimFirmware:
             self._fly(t_s, cmd)
 
     def _takeoff(self, t_s: float, cmd: TakeOff) -> None:
-        x, y, z = start = self._world.drone_position_m
+        x, y, z = start = self.estimate_m
         self._latched, self._motors_on, self._hold_integral = False, True, False
         self._motors_off_at_s = math.inf
         self._motion = SmoothMove(start, (x, y, cmd.height_m), t_s, cmd.duration_s)
@@ -156,7 +168,7 @@ class SimFirmware:
             self._motion = _PlayPlan(cmd.plan, t_s, cmd.time_scale)
 
     def _current_setpoint_m(self, t_s: float) -> Vec3:
-        return self._motion.at(t_s)[0] if self._motors_on else self._world.drone_position_m
+        return self._motion.at(t_s)[0] if self._motors_on else self.estimate_m
 
     def setpoint(self, t_s: float) -> Demand:
         """What the vehicle is asked to do at ``t_s`` (call with non-decreasing times)."""
@@ -165,6 +177,9 @@ class SimFirmware:
         if not self._motors_on:
             return Demand(False, self._world.drone_position_m, grip_closed=self._grip_closed)
         position_m, velocity_mps, accel_mps2 = self._evaluate(t_s)
+        if self.fused is not None:  # the controller closes its loop on the estimate
+            ox, oy, oz = self.fused.offset_m
+            position_m = (position_m[0] - ox, position_m[1] - oy, position_m[2] - oz)
         return Demand(True, position_m, velocity_mps, accel_mps2, self._hold_integral, self._grip_closed)
 
     def _evaluate(self, t_s: float) -> tuple[Vec3, Vec3, Vec3]:

@@ -32,7 +32,7 @@ class SimWorld:
     ) -> None:
         self.config = config
         self.world = World(config)
-        self.firmware = SimFirmware(self.world)
+        self.firmware = SimFirmware(self.world, config.sim.fuse_extpos)
         self.user = user if user is not None else make_user(config)
         sim = config.sim
         self.emitter = ViconEmitter(config.mocap, random.Random(f"{sim.seed}:mocap"), sim.mocap_noise_m)
@@ -129,6 +129,6 @@ class SimWorld:
         """The drone's onboard state estimate at the current sim time (a protocol peer's log data)."""
         w = self.world
         return Telemetry(
-            self.t_s, w.drone_position_m, w.drone_velocity_mps, w.drone_orientation,
+            self.t_s, self.firmware.estimate_m, w.drone_velocity_mps, w.drone_orientation,
             w.battery.voltage_v, armed=w.motors_on,
         )

@@ -290,18 +290,62 @@ async def test_a_half_metre_jump_is_gated_in_every_mode_never_sent_as_extpos_and
             b["drone"].orientation)}
         land = await stack.watch.reach(Mode.LANDING, since)
         await stack.peer.wait_for_command(Land, timeout_s=WAIT_S)
-        await stack.peer.wait_for(is_extpos, since=land.n_packets, timeout_s=WAIT_S)
+        down = await stack.watch.reach(Mode.IDLE, stack.watch.marks.index(land))
+        await stack.peer.wait_for(is_extpos, since=down.n_packets, timeout_s=WAIT_S)
     # gated: counted once per mode, and nothing else happened (no aim, release, landing, e-stop)
     reasons = stack.watch.reasons()
     assert began == list(CYCLE) and jumps == len(CYCLE), reasons
     assert stack.watch.modes()[:since] == NORMAL, reasons
     # F2: a gated frame never reaches the vehicle (no extpos steps by the jump); the jump that
-    # stayed is accepted with the landing, and from then on it is what extpos tells the vehicle
-    jumps_sent = extpos_jumps(stack.peer.packets, 0.5)
-    assert [step for _, step in jumps_sent] == [0.6] and jumps_sent[0][0] >= land.n_packets, jumps_sent
+    # stayed is accepted with the landing, which the vehicle flies on its own estimate (F13: no
+    # extpos until it is down); on the ground it is what extpos tells the vehicle
+    assert extpos_jumps(stack.peer.packets[:down.n_packets], 0.05) == []
+    on_ground = next(p for p in stack.peer.packets[down.n_packets:] if is_extpos(p))
+    assert c.EXT_POSE.unpack(on_ground.data)[3] - down.drone_m[2] == pytest.approx(0.6, abs=0.05)
     # a jump that stays 10 frames: accepted, then land, nothing flown after
     assert land.transition.from_mode is Mode.HOVER and "stayed there 10 frames" in land.transition.reason
     landed_by_hl_land(stack, land)
+
+
+# ----- names swapped, on a vehicle that fuses what it is sent -----
+
+def swap(bodies: dict[str, Pose]) -> dict[str, Pose]:
+    return {**bodies, "drone": bodies["hand"], "hand": bodies["drone"]}
+
+
+@fault("names swapped", "crazyflie", "HOVER", "SLINGSHOT", "PROJECTILE", "SEARCH", "RETURN")
+@modes(CYCLE)
+async def test_swapped_names_are_gated_never_fused_by_the_vehicle_and_land_where_it_is(mode: Mode) -> None:
+    """The vehicle's estimator fuses every extpos (as a Crazyflie's Kalman filter does), so its
+    telemetry would agree with whatever body it is sent: only the jump gate can tell. The hand
+    is 7–13 cm away (SLINGSHOT, PROJECTILE) to 1.3 m (SEARCH, RETURN): each a step no drone can
+    fly in one frame. Land, with no extpos from the swap until on the ground (F13)."""
+    fused = functools.partial(crazyflie_stack, SPEED, **{"sim.fuse_extpos": True})
+    async with entering(fused, mode) as (stack, entered):
+        since = stack.watch.marks.index(entered) + 1
+        here_m = stack.sim.world.drone_position_m
+        swapped_n = len(stack.peer.packets)
+        stack.sim.emitter.fault = swap
+        offsets: list[float] = []
+
+        def idle() -> Mark | None:
+            assert stack.sim.firmware.fused is not None
+            offsets.append(math.hypot(*stack.sim.firmware.fused.offset_m))
+            return next((m for m in stack.watch.marks[since:] if m.transition.to_mode is Mode.IDLE), None)
+        down = await stack.watch.until(idle)
+    land = next(m for m in stack.watch.marks[since:] if m.transition.to_mode is Mode.LANDING)
+    reasons = stack.watch.reasons()
+    assert land.transition.reason.startswith("tracking: mocap of the drone jumped"), reasons
+    assert Mode.ESTOP.value not in stack.watch.modes(since), reasons
+    landed_by_hl_land(stack, land)
+    # the swapped body never reached the estimator: from the last extpos before the swap to the
+    # ground, no extpos steps (poses of frames taken before the swap may still arrive after it)
+    before = max(i for i, p in enumerate(stack.peer.packets[:swapped_n]) if is_extpos(p))
+    assert extpos_jumps(stack.peer.packets[before:down.n_packets], 0.05) == [], reasons
+    assert max(offsets) < 0.01, max(offsets)  # the estimate stayed on the drone
+    # so the land came down where the drone was (it drifts while the plan's last go_to holds)
+    floor_m = stack.sim.world.drone_position_m
+    assert floor_m[2] < 0.05 and math.dist(floor_m[:2], here_m[:2]) < 0.5, (here_m, floor_m)
 
 
 # ----- a draft toward the fence -----

@@ -50,10 +50,11 @@ async def in_mode(stack: HwStack, mode: Mode) -> float | None:
 
 
 @contextlib.asynccontextmanager
-async def stack_in(*modes: Mode, each: Callable[[HwStack], None] | None = None,
+async def stack_in(*modes: Mode, each: Callable[[HwStack], None] | None = None, **settings: object,
                    ) -> AsyncIterator[tuple[HwStack, float]]:
     """A running stack ``SETTLE_S`` into the last of ``modes`` (calling ``each`` in every one
-    of them, in order), and that time: where the fault starts (a spoilt run starts afresh)."""
+    of them, in order), and that time: where the fault starts (a spoilt run starts afresh).
+    ``settings``: more dotted config keys for the stack."""
     async def reach(stack: HwStack) -> float | None:
         fault_s = None
         for mode in modes:
@@ -64,7 +65,7 @@ async def stack_in(*modes: Mode, each: Callable[[HwStack], None] | None = None,
                 each(stack)
         return fault_s
 
-    async with unspoilt_run(lambda: mavlink_stack(SPEED), reach) as run:
+    async with unspoilt_run(lambda: mavlink_stack(SPEED, **settings), reach) as run:
         yield run
 
 
@@ -230,12 +231,18 @@ def _swap(bodies: dict[str, Pose]) -> dict[str, Pose]:
 @pytest.mark.parametrize("mode", (Mode.HOVER, Mode.SLINGSHOT, Mode.PROJECTILE, Mode.SEARCH, Mode.RETURN),
                          ids=lambda m: m.name)
 async def test_swapped_drone_and_hand_names_land_with_one_nav_land(mode: Mode) -> None:
-    """The vehicle's own estimate (LOCAL_POSITION_NED) disagrees with the `drone` body: land."""
-    async with stack_in(mode) as (stack, fault_s):
+    """The vehicle's EKF fuses every vision pose (``sim.fuse_extpos``), so its estimate would
+    agree with whatever body it is sent: the jump gate catches the swap (the hand is 7 cm to
+    1.3 m away, a step no drone flies in a frame), and no vision pose of it is sent (F13)."""
+    async with stack_in(mode, **{"sim.fuse_extpos": True}) as (stack, fault_s):
+        swapped_usec = (stack.master.now() - 0.1) * 1e6  # poses of frames from before may still come
         stack.sim.emitter.fault = _swap
         land = await stack.watch.reach(Mode.LANDING, since=len(stack.watch.marks) - 1)
         await within(stack.peer.wait_until(lambda: stack.peer.commands(NAV_LAND)))
         await stack.watch.tick_at(land.transition.t_s + 0.5 * SPEED)
+    poses = [world(ned_of(m)) for m in stack.peer.messages(POSE) if m.fields["usec"] >= swapped_usec]
+    assert len(poses) > 5 and max(norm(sub(b, a)) for a, b in zip(poses, poses[1:])) < 0.05
+    assert stack.sim.firmware.fused is not None and norm(stack.sim.firmware.fused.offset_m) < 0.01
     first = first_for(stack, fault_s, "tracking: ")
     assert first.transition.from_mode is mode and land.transition.t_s >= first.transition.t_s
     assert Mode.ESTOP not in [m.transition.to_mode for m in marks_since(stack, fault_s)]

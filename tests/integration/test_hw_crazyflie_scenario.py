@@ -49,10 +49,10 @@ FLIGHT_MODES = ("TAKEOFF", "HOVER", "SLINGSHOT", "RELEASED", "PROJECTILE", "SEAR
 
 
 @contextlib.asynccontextmanager
-async def crazyflie_stack(speed: float = 1.0) -> AsyncIterator[HwStack]:
+async def crazyflie_stack(speed: float = 1.0, **settings: object) -> AsyncIterator[HwStack]:
     """Sim inside the CRTP peer, CrazyflieLink to it, daemon, Vicon receiver, paced master running
-    at ``speed`` × the wall clock (see :func:`hw_stack`)."""
-    cfg = paced_config(grab_config(**{"sim.seed": SEED, "drone.link": "crazyflie"}), speed)
+    at ``speed`` × the wall clock (see :func:`hw_stack`); ``settings``: more dotted config keys."""
+    cfg = paced_config(grab_config(**{"sim.seed": SEED, "drone.link": "crazyflie", **settings}), speed)
     sim = SimWorld(cfg)
     vehicle = SimVehicle(sim)
     peer = await start_peer(provider=vehicle, sink=vehicle)

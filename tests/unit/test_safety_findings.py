@@ -154,6 +154,45 @@ def test_the_gate_lets_a_body_back_after_a_gap_and_has_no_effect_unset() -> None
     assert gated.stats.rejected == 1
 
 
+def test_a_step_faster_than_the_drone_can_fly_is_a_jump_below_half_a_metre() -> None:
+    """7 cm in one 100 Hz frame is 7 m/s: a body swapped with the drone's (the hand on the
+    leash), not motion. It lands like a flip that stays, and no pose reaches the vehicle until
+    the drone is down (F13)."""
+    d = reach(Mode.HOVER)
+    t0, _ = jump(d, (0.07, 0.0, 0.0), frames=400)
+    d.run(t0)
+    assert not d.core.pose_for_vehicle and d.core.fusion.get("drone").pending_jump_m == pytest.approx(0.07)
+    d.run(t0 + 0.2)
+    assert first(d, Mode.LANDING) == "tracking: mocap of the drone jumped 0.07 m and stayed there 10 frames: landing"
+    assert d.core.drone_fused and not d.core.pose_for_vehicle  # fused for the core, not sent
+    d.run(t0 + 3.9)
+    assert d.mode is Mode.IDLE and d.core.pose_for_vehicle  # on the ground: sent again
+
+
+def test_the_gate_passes_motion_the_drone_can_fly_even_when_frames_bunch() -> None:
+    gate = JumpGate(0.5, 10, speed_mps=3.0, noise_m=0.02, frame_period_s=0.01)
+    assert gate.reach_m(0.0) == pytest.approx(0.05) and gate.reach_m(0.01) == pytest.approx(0.05)
+    assert gate.reach_m(0.1) == pytest.approx(0.32) and gate.reach_m(1.0) == 0.5
+    moving = BodyTracker(max_gap_s=0.25, jump_gate=gate)
+    for k in range(100):  # 2.5 m/s, 2.5 cm a frame; every third pair read together after a stall
+        t_s = k * 0.01 + (0.009 if k % 3 == 2 else 0.0)
+        assert moving.update(t_s, Pose((0.025 * k, 0.0, 1.0)))
+    assert moving.stats.jumped == 0
+    assert not moving.update(1.0, Pose((0.025 * 99 + 0.06, 0.0, 1.0)))  # 6 cm in 10 ms: a jump
+
+
+def test_a_glitch_back_to_the_track_ends_the_jump_and_a_continued_track_counts() -> None:
+    gate = JumpGate(0.5, 10, speed_mps=3.0, noise_m=0.02, frame_period_s=0.01)
+    tracker = BodyTracker(max_gap_s=0.25, jump_gate=gate)
+    assert tracker.update(0.0, Pose((0.0, 0.0, 1.0)))
+    assert not tracker.update(0.01, Pose((0.1, 0.0, 1.0)))  # the hand, 10 cm away
+    assert tracker.update(0.02, Pose((0.0, 0.0, 1.0)))  # back on the drone: over
+    for k in range(1, 10):  # the hand again, moving at 1 m/s: its own track, held back
+        assert not tracker.update(0.02 + 0.01 * k, Pose((0.1 + 0.01 * k, 0.0, 1.0)))
+    assert tracker.update(0.12, Pose((0.2, 0.0, 1.0)))  # the 10th frame of it: accepted
+    assert tracker.relocated_m == pytest.approx(0.11) and tracker.stats.relocated == 1
+
+
 # ----- F1: names swapped -----
 
 
@@ -200,34 +239,45 @@ def test_a_throw_toward_the_wall_is_planned_inside_the_plan_fence_and_says_so() 
     assert sample(plan, 400)[:, 0].max() <= 2.25 + 1e-4
 
 
-def push_to(d: Driver, x_m: float, from_s: float) -> None:
-    """Mocap (and the follower's true position) pushed so the drone is at ``x_m`` from ``from_s``."""
-    d.pull = lambda t: (x_m - d.drone.position(t)[0], 0.0, 0.0) if t >= from_s else ZERO
+PUSH_MPS = 1.5  # with a plan's ≤ 1 m/s on top, motion the jump gate (3 m/s) lets through
+
+
+def push_to(d: Driver, x_m: float, from_s: float) -> float:
+    """Mocap (and the follower's true position) pushed on from where the last push left it,
+    at ``PUSH_MPS``, to hold the drone at ``x_m``: when it gets there."""
+    before = d.pull
+    push_s = max(abs(x_m - d.drone_position(from_s)[0]) / PUSH_MPS, 0.01)
+
+    def pull(t: float) -> Vec3:
+        f = min(max((t - from_s) / push_s, 0.0), 1.0)
+        return ((1.0 - f) * before(t)[0] + f * (x_m - d.drone.position(t)[0]), 0.0, 0.0)
+    d.pull = pull
+    return from_s + push_s
 
 
 def test_measured_beyond_the_fence_while_flying_a_plan_lands() -> None:
     d = near_the_wall()
     d.pull = pull_and_release((-0.03, 0.0, -0.012), d.t_s)
     d.run_until_mode(Mode.PROJECTILE, 5.0)
-    push_to(d, 2.36, d.t_s + 0.01)
-    d.run(d.t_s + 0.05)
+    d.run(push_to(d, 2.36, d.t_s + 0.01) + 0.04)
     assert d.mode is Mode.LANDING
-    assert first(d, Mode.LANDING) == (
-        "fence: drone 0.06 m outside the geofence (> 0.05 m) flying a plan: landing")
+    reason = first(d, Mode.LANDING)  # at the first sample past 0.05 m, pushed on at 1.5 m/s
+    assert reason.startswith("fence: drone 0.0") and reason.endswith(
+        " m outside the geofence (> 0.05 m) flying a plan: landing"), reason
+    assert float(reason.split()[2]) <= 0.06
 
 
 def test_beyond_the_fence_at_p_des_lands_after_its_dwell_and_far_beyond_e_stops() -> None:
     d = near_the_wall()
     t0 = d.t_s
-    push_to(d, 2.37, t0)
+    there_s = push_to(d, 2.37, t0)
     d.run(t0 + 0.9)
     assert Mode.LANDING not in d.modes()  # held out by a pull: SLINGSHOT, still at p_des
     assert d.snapshots[-1].health.fence_excess_m == pytest.approx(0.07)
-    d.run(t0 + 1.1)
+    d.run(there_s + 1.05)
     assert d.mode is Mode.LANDING and first(d, Mode.LANDING).startswith(
         "fence: drone 0.07 m outside the geofence (> 0.05 m) for 1.0")
-    push_to(d, 2.46, d.t_s)
-    d.run(d.t_s + 0.05)
+    d.run(push_to(d, 2.46, d.t_s) + 0.04)
     assert d.mode is Mode.ESTOP
     assert d.sent(EmergencyStop) == [EmergencyStop("e-stop: drone 0.16 m outside the geofence (> 0.15 m)")]
 

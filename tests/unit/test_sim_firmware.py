@@ -178,3 +178,27 @@ def test_bad_time_scale_is_rejected() -> None:
     plan = plan_goto(sim.world.drone_position_m, (1.0, 0.0, 1.0), 1.0, 2.0, FENCE)
     with pytest.raises(CommandRejected):
         sim.firmware.apply(4.0, FlyTrajectory(plan, time_scale=0.0))
+
+
+def test_an_estimator_fusing_extpos_follows_the_pose_it_is_sent_and_steers_by_it() -> None:
+    """sim.fuse_extpos: like a Crazyflie's Kalman filter, the estimate (telemetry) follows the
+    poses it is sent; the controller flies the estimate to the set-point, so a pose of another
+    body 0.3 m away drives the true drone away. Off, the poses are ignored."""
+    from slingdrone_server.config import replace
+
+    fused = SimWorld(replace(CONFIG, "sim.fuse_extpos", True), InteractiveUser())
+    plain = flying()
+    for sim in (fused, plain):
+        if sim is fused:
+            sim.firmware.apply(0.0, TakeOff(1.0, 2.0))
+            sim.step_to(4.0)
+        here = sim.world.drone_position_m
+        other = Pose((here[0] + 0.3, here[1], here[2]))
+        for k in range(10):
+            sim.firmware.apply(sim.t_s, ExternalPose(sim.t_s, other))
+            sim.step_to(4.0 + 0.01 * (k + 1))
+    assert norm(sub(fused.telemetry_now().position_m, fused.world.drone_position_m)) > 0.29
+    assert plain.telemetry_now().position_m == plain.world.drone_position_m
+    fused.step_to(6.0)  # the controller brings the estimate back to the set-point...
+    assert abs(fused.telemetry_now().position_m[0] - plain.world.drone_position_m[0]) < 0.05
+    assert fused.world.drone_position_m[0] < plain.world.drone_position_m[0] - 0.25  # ...the drone away

@@ -16,10 +16,12 @@ from slingdrone_server.core.vehicle import FlyTrajectory, Grip, HoverAt, Land, S
 from tests.unit.slingshot_driver import (
     CAUGHT_D,
     THROW_D,
+    ZERO,
     Driver,
     config,
     mission_driver,
     pull_and_release,
+    ramp,
     reach,
 )
 
@@ -68,14 +70,14 @@ def test_takeoff_reaches_p_des_and_hovers() -> None:
 
 def test_takeoff_timeout_still_hovers_but_does_not_aim_until_settled() -> None:
     d = Driver()
-    d.pull = lambda t: (0.3, 0.0, 0.0) if t < 5.0 else (0.0, 0.0, 0.0)  # 0.3 m off until t = 5
+    d.pull = lambda t: ramp((0.3, 0.0, 0.0), ZERO, 4.9, 0.3, t)  # 0.3 m off until t = 4.9, back at 1 m/s
     d.run(0.05)
     d.request(TakeOffRequest())
     d.run_until_mode(Mode.HOVER, 5.0)
     assert d.log[-1].reason == "takeoff: timeout after 3.0 s, 0.30 m from p_des"
     d.run(4.9)
     assert d.mode is Mode.HOVER  # |D| = 0.3 m, but it never settled at p_des: no aim
-    d.run(5.5)
+    d.run(6.5)  # back, and past the settle's 1 s hold-off
     t0 = d.t_s
     d.pull = pull_and_release(CAUGHT_D, t0, hold_s=5.0)
     d.run(t0 + 0.5)
@@ -119,7 +121,7 @@ def test_slingshot_shows_a_live_trajectory_and_pull_force() -> None:
     d = Driver().take_off()
     t0 = d.t_s
     pull = (0.05, -0.02, -0.03)
-    d.pull = lambda t: pull
+    d.pull = lambda t: ramp(ZERO, pull, t0, 0.1, t)  # pulled out in 0.1 s, then held
     d.run(t0 + 0.3)
     snap = d.snapshots[-1]
     assert snap.mode is Mode.SLINGSHOT and not snap.trajectory_frozen
@@ -285,6 +287,7 @@ def test_drone_position_and_velocity_in_the_snapshot() -> None:
 
 def test_the_first_aiming_snapshot_already_has_a_trajectory() -> None:
     d = Driver().take_off()
-    d.pull = lambda t: (0.05, 0.0, -0.02)
+    t0 = d.t_s
+    d.pull = lambda t: ramp(ZERO, (0.05, 0.0, -0.02), t0, 0.1, t)
     d.run_until_mode(Mode.SLINGSHOT, 1.0)
     assert d.snapshots[-1].mode is Mode.SLINGSHOT and d.snapshots[-1].trajectory is not None

@@ -15,14 +15,18 @@ from collections.abc import Callable
 from slingdrone_server.core.geometry import Pose, Vec3, add, norm, scale, sub
 from slingdrone_server.core.snapshot import Mode
 from tests.unit.real_hover import RATE_HZ, RealHover, levels
-from tests.unit.slingshot_driver import ZERO, Driver, leash_holder, pull_and_release
+from tests.unit.slingshot_driver import ZERO, Driver, config, leash_holder, pull_and_release
 
 HAND_BELOW_M = (0.0, 0.0, -0.12)
+# The model's set-point move is a step in D (the drone starts move_m from a set-point that
+# moved): mocap of a real drone does not step then, so the jump gate (which would read it
+# as a tracking flip) is out of these aim tests. Its own tests: test_safety_findings.py (F2).
+NO_JUMP_GATE = config(safety={"jump_limit_m": 100.0, "jump_speed_mps": 100.0})
 
 
 def noisy_driver(seed: int, pull: Callable[[float], Vec3] = lambda _t: ZERO, move_m: float = 0.5) -> Driver:
     """Hovering, then from now on D = real hover noise + ``pull(t − now)``."""
-    d = Driver().take_off()
+    d = Driver(NO_JUMP_GATE).take_off()
     t0 = d.t_s
     hover = RealHover(random.Random(seed), move_m=move_m)
     samples: list[Vec3] = []

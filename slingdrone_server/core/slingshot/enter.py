@@ -31,6 +31,7 @@ def _enter_idle(st: CoreState, old: Mode, _t_s: float, _event: ev.Event) -> None
     if old is Mode.LANDING:
         st.send(Stop())
     st.open_gripper()
+    st.tracking_doubt = None  # on the ground: the vehicle may fuse mocap again (F13)
 
 
 def _enter_takeoff(st: CoreState, _old: Mode, _t_s: float, _event: ev.Event) -> None:

@@ -183,9 +183,15 @@ class SlingshotCore:
     @property
     def drone_fused(self) -> bool:
         """Whether the last frame's drone pose was fused; False when it was absent, not finite,
-        out of order or held back as a tracking jump. Only a fused pose should be forwarded to
-        the vehicle's estimator (``ExternalPose``)."""
+        out of order or held back as a tracking jump."""
         return self._drone_fused
+
+    @property
+    def pose_for_vehicle(self) -> bool:
+        """Whether to forward the last frame's drone pose to the vehicle's estimator
+        (``ExternalPose``): only a fused one, and none while a flight lands because its
+        tracking is doubted (F13: a vehicle fusing the wrong body's pose would land on it)."""
+        return self._drone_fused and self._state.tracking_doubt is None
 
     @property
     def counters(self) -> CoreCounters:

@@ -292,7 +292,8 @@ def _landing_guard(st: CoreState, t_s: float) -> str | None:
     since_s = st.mismatch_since_s
     if mismatch and since_s is not None and t_s - since_s >= safety.pose_mismatch_s and (
             why := mismatch_check(st, t_s)) is not None:  # what mismatch_m measured, said
-        return f"tracking: {why.reason} for {t_s - since_s:.2f} s: landing"
+        st.tracking_doubt = f"tracking: {why.reason} for {t_s - since_s:.2f} s: landing"
+        return st.tracking_doubt
     if out and st.fence_out_since_s is not None and t_s - st.fence_out_since_s >= safety.fence_land_s:
         return f"fence: {out.reason} for {t_s - st.fence_out_since_s:.2f} s: landing"
     return None
@@ -334,9 +335,9 @@ def _tracking_stop(st: CoreState, t_s: float, position_m: Vec3) -> bool:
     safety = st.config.safety
     tracker = st.drone_tracker()
     if tracker is not None and tracker.relocated_m > 0.0 and st.mode in FLYING_MODES:
-        fire(st, t_s, ev.AutoLand(
-            f"tracking: mocap of the drone jumped {tracker.relocated_m:.2f} m and stayed there "
-            f"{safety.jump_confirm_frames} frames: landing"))
+        st.tracking_doubt = (f"tracking: mocap of the drone jumped {tracker.relocated_m:.2f} m and "
+                             f"stayed there {safety.jump_confirm_frames} frames: landing")
+        fire(st, t_s, ev.AutoLand(st.tracking_doubt))
         return True
     excess_m = wall_excess_m(position_m, st.fence)  # measured once: outside_fence's, both margins
     if excess_m > safety.fence_estop_m:

@@ -75,6 +75,7 @@ class CoreState:
     clock_stuck_s: float = 0.0  # consecutive NaN/backwards ticks × the tick period
     mismatch_since_s: float | None = None  # mocap and telemetry position disagree since
     fence_out_since_s: float | None = None  # measured beyond fence_hold_m since
+    tracking_doubt: str | None = None  # why this flight lands on tracking (F1/F2): no pose to the vehicle
     history: OnsetHistory = field(default_factory=OnsetHistory)
     live: ShownAim | None = None  # this aim's latest shown trajectory/target
     frozen: Trajectory | None = None  # the released trajectory
@@ -103,7 +104,8 @@ class CoreState:
         """IDLE at the configured hover point (clipped to the geofence), options as configured."""
         s, safety = config.slingshot, config.safety
         fence = geofence(config.arena)
-        gate = JumpGate(safety.jump_limit_m, safety.jump_confirm_frames)
+        gate = JumpGate(safety.jump_limit_m, safety.jump_confirm_frames, safety.jump_speed_mps,
+                        safety.jump_noise_m, 1.0 / config.mocap.rate_hz)
         return cls(
             config=config,
             fence=fence,
