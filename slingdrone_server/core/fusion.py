@@ -64,6 +64,8 @@ class JumpGate:
 
     def reach_m(self, dt_s: float) -> float:
         """How far the drone can have moved in ``dt_s``: farther is a jump."""
+        if self.speed_mps == math.inf:
+            return self.limit_m
         return min(self.limit_m, self.noise_m + self.speed_mps * max(dt_s, self.frame_period_s))
 
 
@@ -125,7 +127,8 @@ class BodyTracker:
         self.rate_window_s = rate_window_s
         self.jump_gate = jump_gate
         self.relocated_m = 0.0  # > 0 only right after a persisting jump was accepted
-        self._pending: tuple[Vec3, int, float, float] | None = None  # held back: (position, frames, jump, t_s)
+        # held back: (position, frames, jump, t_s, frame number)
+        self._pending: tuple[Vec3, int, float, float, int | None] | None = None
         self.stats = TrackerStats()
         self._window: deque[tuple[float, Vec3]] = deque()  # (t_s, position_m), oldest first
         self._times: deque[float] = deque()  # strictly increasing: accepted samples only
@@ -156,7 +159,7 @@ class BodyTracker:
         ):
             return False
         self.relocated_m = 0.0
-        if self.jump_gate is not None and self._jumped(t_s, p):
+        if self.jump_gate is not None and self._jumped(t_s, p, frame_number):
             return False
         window = self._window
         if t_s - last_t_s > self.max_gap_s:
@@ -179,7 +182,7 @@ class BodyTracker:
         self.stats.accepted += 1
         return True
 
-    def _jumped(self, t_s: float, p: Vec3) -> bool:
+    def _jumped(self, t_s: float, p: Vec3, frame: int | None) -> bool:
         """True: hold this sample back as a jump. A sample that continues the held-back track
         (nearer to it than to the last fused pose, and within its reach) counts toward its
         persisting; a persisting jump is accepted (False) with the velocity window restarted,
@@ -191,9 +194,11 @@ class BodyTracker:
         frames, jump_m = 1, math.sqrt(from_last_sq)
         if pending is not None:
             from_pending_sq = _dist_sq(p, pending[0])
-            if from_pending_sq < from_last_sq and from_pending_sq < gate.reach_m(t_s - pending[3]) ** 2:
+            reach_m = gate.reach_m(self._mocap_dt_s(t_s, frame, pending[3], pending[4]))
+            if from_pending_sq < from_last_sq and from_pending_sq < reach_m * reach_m:
                 frames, jump_m = pending[1] + 1, pending[2]
-        if frames == 1 and from_last_sq < gate.reach_m(t_s - self._last_t_s) ** 2:
+        reach_m = gate.reach_m(self._mocap_dt_s(t_s, frame, self._last_t_s, self._last_frame))
+        if frames == 1 and from_last_sq < reach_m * reach_m:
             self._pending = None  # a glitch of some frames, over
             return False
         if frames >= gate.confirm_frames:
@@ -202,9 +207,19 @@ class BodyTracker:
             self.relocated_m = jump_m
             self.stats.relocated += 1
             return False
-        self._pending = (p, frames, jump_m, t_s)
+        self._pending = (p, frames, jump_m, t_s, frame)
         self.stats.jumped += 1
         return True
+
+    def _mocap_dt_s(self, t_s: float, frame: int | None, since_t_s: float, since_frame: int | None) -> float:
+        """Mocap's own time between two samples: by their frame numbers when both have one
+        (arrival stamps stretch with any stall of the reader, and a stretched gap would let a
+        swapped body in as motion), else by arrival."""
+        period_s = self.jump_gate.frame_period_s if self.jump_gate is not None else 0.0
+        if period_s > 0.0 and frame is not None and since_frame is not None and (
+                0 < frame - since_frame < FRAME_RESTART_GAP):
+            return (frame - since_frame) * period_s
+        return t_s - since_t_s
 
     @property
     def pending_jump_m(self) -> float:

@@ -348,6 +348,33 @@ async def test_swapped_names_are_gated_never_fused_by_the_vehicle_and_land_where
     assert floor_m[2] < 0.05 and math.dist(floor_m[:2], here_m[:2]) < 0.5, (here_m, floor_m)
 
 
+async def test_names_swapped_before_take_off_on_a_fusing_vehicle_are_an_estop_when_the_body_does_not_rise() -> None:
+    """Swapped from the start, the estimate converges onto the hand and the take-off guard's F1
+    check agrees: the vehicle climbs on and on, flying the hand's position. Mocap of the
+    `drone` body (the hand) does not rise: e-stop when the take-off should be over (F14)."""
+    async with crazyflie_stack(SPEED, **{"sim.fuse_extpos": True}) as stack:
+        stack.sim.emitter.fault = swap
+        top: list[float] = []
+
+        def stopped() -> Mark | None:
+            top.append(stack.sim.world.drone_position_m[2])
+            return next((m for m in stack.watch.marks if m.transition.to_mode is Mode.ESTOP), None)
+        estop = await stack.watch.until(stopped)
+        got = await stack.peer.wait_for(is_supervisor_stop, timeout_s=WAIT_S)
+        await stack.watch.tick_at(estop.transition.t_s + 1.0)
+    reasons = stack.watch.reasons()
+    takeoff = stack.watch.marks[0].transition
+    assert [m.transition.to_mode for m in stack.watch.marks] == [Mode.TAKEOFF, Mode.ESTOP], reasons
+    assert estop.transition.reason.startswith("e-stop: take-off not seen by mocap: the drone body rose 0.0"), reasons
+    duration_s = stack.sim.config.drone.takeoff_duration_s
+    assert duration_s <= estop.transition.t_s - takeoff.t_s < duration_s + 0.1
+    assert stack.sim.firmware.fused is not None and stack.sim.firmware.fused.poses_fused > 50  # it flew the hand
+    assert max(top) > 0.3, max(top)  # the vehicle climbed past p_des' 0.35 m above the hand...
+    assert len(got) == 1 and not [p for p in stack.peer.packets[stack.peer.packets.index(got[0]):]
+                                  if p.port == c.PORT_SETPOINT_HL]  # ...and then nothing flew it
+    assert stack.sim.firmware.estop_latched and not stack.sim.world.motors_on
+
+
 # ----- a draft toward the fence -----
 
 @fault("gust toward the fence", "crazyflie", "HOVER", "SLINGSHOT", "PROJECTILE", "SEARCH", "RETURN")

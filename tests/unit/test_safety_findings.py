@@ -14,7 +14,7 @@ import pytest
 from slingdrone_server.config import ArenaConfig
 from slingdrone_server.core.flightplan.plans import sample
 from slingdrone_server.core.fusion import BodyTracker, JumpGate
-from slingdrone_server.core.geometry import Pose, Vec3, quat_from_euler_xyz
+from slingdrone_server.core.geometry import Pose, Vec3, quat_from_euler_xyz, sub
 from slingdrone_server.core.requests import TakeOffRequest
 from slingdrone_server.core.safety import geofence, plan_fence, wall_excess_m
 from slingdrone_server.core.snapshot import Mode
@@ -181,6 +181,18 @@ def test_the_gate_passes_motion_the_drone_can_fly_even_when_frames_bunch() -> No
     assert not moving.update(1.0, Pose((0.025 * 99 + 0.06, 0.0, 1.0)))  # 6 cm in 10 ms: a jump
 
 
+def test_the_gate_times_a_step_by_frame_numbers_not_by_a_stalled_reader() -> None:
+    """The next frame read 60 ms late (a loop stall): by its arrival stamp the drone had time to
+    fly 10 cm; by its frame number (one frame on) it had 10 ms. Frame numbers decide."""
+    gate = JumpGate(0.5, 10, speed_mps=3.0, noise_m=0.02, frame_period_s=0.01)
+    numbered, stamped = (BodyTracker(max_gap_s=0.25, jump_gate=gate) for _ in range(2))
+    assert numbered.update(0.0, Pose((0.0, 0.0, 1.0)), frame_number=7)
+    assert not numbered.update(0.06, Pose((0.1, 0.0, 1.0)), frame_number=8)
+    assert numbered.update(0.07, Pose((0.01, 0.0, 1.0)), frame_number=10)  # 3 frames on: 1 cm
+    assert stamped.update(0.0, Pose((0.0, 0.0, 1.0)))
+    assert stamped.update(0.06, Pose((0.1, 0.0, 1.0)))  # without numbers, arrival is all there is
+
+
 def test_a_glitch_back_to_the_track_ends_the_jump_and_a_continued_track_counts() -> None:
     gate = JumpGate(0.5, 10, speed_mps=3.0, noise_m=0.02, frame_period_s=0.01)
     tracker = BodyTracker(max_gap_s=0.25, jump_gate=gate)
@@ -191,6 +203,42 @@ def test_a_glitch_back_to_the_track_ends_the_jump_and_a_continued_track_counts()
         assert not tracker.update(0.02 + 0.01 * k, Pose((0.1 + 0.01 * k, 0.0, 1.0)))
     assert tracker.update(0.12, Pose((0.2, 0.0, 1.0)))  # the 10th frame of it: accepted
     assert tracker.relocated_m == pytest.approx(0.11) and tracker.stats.relocated == 1
+
+
+# ----- F14: a take-off mocap does not see -----
+
+
+def staying_at(d: Driver, where_m: Vec3, from_s: float = 0.0) -> None:
+    """Mocap of the `drone` body stays at ``where_m`` from ``from_s``, whatever the vehicle does
+    (another body under the drone's name, or a vehicle that does not climb)."""
+    d.pull = lambda t: sub(where_m, d.drone.position(t)) if t >= from_s else ZERO
+
+
+def test_a_take_off_the_drone_body_does_not_rise_with_is_an_estop() -> None:
+    """The hand under the drone's name, 0.35 m below p_des: a vehicle fusing it climbs on and
+    on. Mocap sees the body stay: e-stop when the take-off should be over (2 s)."""
+    d = Driver(start_m=(0.3, -0.2, 0.65)).run(0.1)
+    staying_at(d, (0.3, -0.2, 0.65))
+    assert d.request(TakeOffRequest()) is None
+    t0 = d.t_s
+    d.run(t0 + 2.5)
+    assert d.mode is Mode.ESTOP and first(d, Mode.ESTOP) == (
+        "e-stop: take-off not seen by mocap: the drone body rose 0.00 m of 0.35 m in 2.0 s "
+        "(body names swapped? the vehicle did not climb?)")
+    assert len(d.sent(EmergencyStop)) == 1
+
+
+def test_a_take_off_that_starts_late_or_from_near_p_des_is_not_stopped() -> None:
+    late = Driver().run(0.1)
+    assert late.request(TakeOffRequest()) is None
+    t0 = late.t_s  # the vehicle starts the take-off a second late: half its climb by 2 s
+    late.pull = lambda t: sub(late.drone.position(max(t - 1.0, t0)), late.drone.position(t))
+    late.run_until_mode(Mode.HOVER, 5.0)
+    assert Mode.ESTOP not in late.modes()
+    near = Driver(start_m=(0.0, 0.0, 0.97)).run(0.1)  # a take-off from 3 cm below p_des
+    assert near.request(TakeOffRequest()) is None
+    near.run_until_mode(Mode.HOVER, 5.0)
+    assert Mode.ESTOP not in near.modes()
 
 
 # ----- F1: names swapped -----

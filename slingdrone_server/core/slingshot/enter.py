@@ -36,6 +36,8 @@ def _enter_idle(st: CoreState, old: Mode, _t_s: float, _event: ev.Event) -> None
 
 def _enter_takeoff(st: CoreState, _old: Mode, _t_s: float, _event: ev.Event) -> None:
     st.mismatch_since_s = st.fence_out_since_s = None  # dwells start afresh with the flight
+    drone = st.drone_pose()  # the take-off guard made sure there is one, fresh
+    st.takeoff_from_z_m = drone.position_m[2] if drone is not None else st.p_des[2]
     st.send(TakeOff(st.p_des[2], st.config.drone.takeoff_duration_s))
 
 

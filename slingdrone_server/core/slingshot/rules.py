@@ -72,15 +72,40 @@ def fire(st: CoreState, t_s: float, event: ev.Event) -> None:
 
 # ----- tick rules -----
 
+TAKEOFF_RISE_SHARE = 0.25  # a take-off has shown itself once the drone body rose this share...
+TAKEOFF_RISE_M = 0.10  # ...of its climb, or this far (F14: 10x a hover's jitter)
+
+
+def _risen(st: CoreState) -> bool:
+    """Whether mocap saw the `drone` body rise with the take-off. A body that stays put while
+    the vehicle climbs is not the drone (names swapped, and a vehicle that fuses the pose we
+    send then flies the wrong body's position: F14), or the vehicle did not climb."""
+    drone = st.drone_pose()
+    if drone is None:
+        return False
+    climb_m = st.p_des[2] - st.takeoff_from_z_m
+    needed_m = min(TAKEOFF_RISE_SHARE * climb_m, TAKEOFF_RISE_M)
+    return drone.position_m[2] - st.takeoff_from_z_m >= needed_m
+
+
 def _step_nothing(_st: CoreState, _t_s: float) -> None:
     """IDLE and ESTOP: motors off, only an operator request moves on."""
 
 
 def _step_takeoff(st: CoreState, t_s: float) -> None:
     distance_m = st.distance_to_p_des()
-    limit_s = st.config.drone.takeoff_duration_s + TIMEOUT_GRACE_S
-    if distance_m <= NEAR_M:
+    duration_s = st.config.drone.takeoff_duration_s
+    limit_s = duration_s + TIMEOUT_GRACE_S
+    risen = _risen(st)
+    if distance_m <= NEAR_M and risen:
         fire(st, t_s, ev.TakeOffDone(f"takeoff: at p_des ({distance_m:.3f} m)"))
+    elif not risen and t_s - st.mode_t0_s >= duration_s and st.fresh_position(
+            st.config.mocap.drone_body, t_s) is not None:
+        climb_m = st.p_des[2] - st.takeoff_from_z_m
+        here_m = st.drone_pose().position_m[2] - st.takeoff_from_z_m  # type: ignore[union-attr]
+        emergency_stop(st, t_s, (
+            f"e-stop: take-off not seen by mocap: the drone body rose {here_m:.2f} m of {climb_m:.2f} m "
+            f"in {t_s - st.mode_t0_s:.1f} s (body names swapped? the vehicle did not climb?)"))
     elif t_s - st.mode_t0_s >= limit_s:
         fire(st, t_s, ev.TakeOffDone(
             f"takeoff: timeout after {limit_s:.1f} s, {distance_m:.2f} m from p_des"))

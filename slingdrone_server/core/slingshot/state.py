@@ -76,6 +76,7 @@ class CoreState:
     mismatch_since_s: float | None = None  # mocap and telemetry position disagree since
     fence_out_since_s: float | None = None  # measured beyond fence_hold_m since
     tracking_doubt: str | None = None  # why this flight lands on tracking (F1/F2): no pose to the vehicle
+    takeoff_from_z_m: float = 0.0  # where mocap saw the drone when the take-off was commanded
     history: OnsetHistory = field(default_factory=OnsetHistory)
     live: ShownAim | None = None  # this aim's latest shown trajectory/target
     frozen: Trajectory | None = None  # the released trajectory
