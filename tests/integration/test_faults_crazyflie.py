@@ -24,7 +24,7 @@ import pytest
 
 from slingdrone_server.core.flightplan.plans import evaluate
 from slingdrone_server.core.geometry import Pose
-from slingdrone_server.core.slingshot.rules import STALE_LAND_FACTOR
+from slingdrone_server.core.slingshot.rules import STALE_LAND_FACTOR, TIMEOUT_GRACE_S
 from slingdrone_server.core.snapshot import Mode
 from slingdrone_server.core.safety import geofence
 from slingdrone_server.core.vehicle import EmergencyStop, ExternalPose, FlyTrajectory, GoTo, Land, Stop, Telemetry
@@ -351,7 +351,7 @@ async def test_swapped_names_are_gated_never_fused_by_the_vehicle_and_land_where
 async def test_names_swapped_before_take_off_on_a_fusing_vehicle_are_an_estop_when_the_body_does_not_rise() -> None:
     """Swapped from the start, the estimate converges onto the hand and the take-off guard's F1
     check agrees: the vehicle climbs on and on, flying the hand's position. Mocap of the
-    `drone` body (the hand) does not rise: e-stop when the take-off should be over (F14)."""
+    `drone` body (the hand) does not rise: e-stop when the core ends the take-off (F14)."""
     async with crazyflie_stack(SPEED, **{"sim.fuse_extpos": True}) as stack:
         stack.sim.emitter.fault = swap
         top: list[float] = []
@@ -366,8 +366,8 @@ async def test_names_swapped_before_take_off_on_a_fusing_vehicle_are_an_estop_wh
     takeoff = stack.watch.marks[0].transition
     assert [m.transition.to_mode for m in stack.watch.marks] == [Mode.TAKEOFF, Mode.ESTOP], reasons
     assert estop.transition.reason.startswith("e-stop: take-off not seen by mocap: the drone body rose 0.0"), reasons
-    duration_s = stack.sim.config.drone.takeoff_duration_s
-    assert duration_s <= estop.transition.t_s - takeoff.t_s < duration_s + 0.1
+    limit_s = stack.sim.config.drone.takeoff_duration_s + TIMEOUT_GRACE_S
+    assert limit_s <= estop.transition.t_s - takeoff.t_s < limit_s + 0.1
     assert stack.sim.firmware.fused is not None and stack.sim.firmware.fused.poses_fused > 50  # it flew the hand
     assert max(top) > 0.3, max(top)  # the vehicle climbed past p_des' 0.35 m above the hand...
     assert len(got) == 1 and not [p for p in stack.peer.packets[stack.peer.packets.index(got[0]):]

@@ -67,7 +67,10 @@ class Process:
         """The first line (from now on) that matches ``pattern``."""
         deadline = time.monotonic() + LINE_TIMEOUT_S
         while True:
-            line = self._new.get(timeout=max(0.01, deadline - time.monotonic()))
+            try:
+                line = self._new.get(timeout=max(0.01, deadline - time.monotonic()))
+            except queue.Empty:
+                raise AssertionError(f"no {pattern!r} in {LINE_TIMEOUT_S:g} s:\n{''.join(self.lines)}") from None
             if line is None:
                 raise AssertionError(f"exited before {pattern!r}:\n{''.join(self.lines)}")
             self.lines.append(line)

@@ -216,14 +216,16 @@ def staying_at(d: Driver, where_m: Vec3, from_s: float = 0.0) -> None:
 
 def test_a_take_off_the_drone_body_does_not_rise_with_is_an_estop() -> None:
     """The hand under the drone's name, 0.35 m below p_des: a vehicle fusing it climbs on and
-    on. Mocap sees the body stay: e-stop when the take-off should be over (2 s)."""
+    on. Mocap sees the body stay: e-stop when the core ends the take-off anyway (2 + 1 s)."""
     d = Driver(start_m=(0.3, -0.2, 0.65)).run(0.1)
     staying_at(d, (0.3, -0.2, 0.65))
     assert d.request(TakeOffRequest()) is None
     t0 = d.t_s
-    d.run(t0 + 2.5)
+    d.run(t0 + 2.9)
+    assert d.mode is Mode.TAKEOFF
+    d.run(t0 + 3.5)
     assert d.mode is Mode.ESTOP and first(d, Mode.ESTOP) == (
-        "e-stop: take-off not seen by mocap: the drone body rose 0.00 m of 0.35 m in 2.0 s "
+        "e-stop: take-off not seen by mocap: the drone body rose 0.00 m of 0.35 m in 3.0 s "
         "(body names swapped? the vehicle did not climb?)")
     assert len(d.sent(EmergencyStop)) == 1
 
@@ -231,8 +233,8 @@ def test_a_take_off_the_drone_body_does_not_rise_with_is_an_estop() -> None:
 def test_a_take_off_that_starts_late_or_from_near_p_des_is_not_stopped() -> None:
     late = Driver().run(0.1)
     assert late.request(TakeOffRequest()) is None
-    t0 = late.t_s  # the vehicle starts the take-off a second late: half its climb by 2 s
-    late.pull = lambda t: sub(late.drone.position(max(t - 1.0, t0)), late.drone.position(t))
+    t0 = late.t_s  # the vehicle starts 1.5 s late (PX4: 1.2 s of set-points before OFFBOARD)
+    late.pull = lambda t: sub(late.drone.position(max(t - 1.5, t0)), late.drone.position(t))
     late.run_until_mode(Mode.HOVER, 5.0)
     assert Mode.ESTOP not in late.modes()
     near = Driver(start_m=(0.0, 0.0, 0.97)).run(0.1)  # a take-off from 3 cm below p_des

@@ -94,12 +94,11 @@ def _step_nothing(_st: CoreState, _t_s: float) -> None:
 
 def _step_takeoff(st: CoreState, t_s: float) -> None:
     distance_m = st.distance_to_p_des()
-    duration_s = st.config.drone.takeoff_duration_s
-    limit_s = duration_s + TIMEOUT_GRACE_S
+    limit_s = st.config.drone.takeoff_duration_s + TIMEOUT_GRACE_S
     risen = _risen(st)
     if distance_m <= NEAR_M and risen:
         fire(st, t_s, ev.TakeOffDone(f"takeoff: at p_des ({distance_m:.3f} m)"))
-    elif not risen and t_s - st.mode_t0_s >= duration_s and st.fresh_position(
+    elif not risen and t_s - st.mode_t0_s >= limit_s and st.fresh_position(
             st.config.mocap.drone_body, t_s) is not None:
         climb_m = st.p_des[2] - st.takeoff_from_z_m
         here_m = st.drone_pose().position_m[2] - st.takeoff_from_z_m  # type: ignore[union-attr]
