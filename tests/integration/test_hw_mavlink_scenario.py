@@ -60,17 +60,17 @@ def after(stack: HwStack, mark: Mark, kind: str | None = None) -> list[Received]
 
 
 @contextlib.asynccontextmanager
-async def mavlink_stack(speed: float = 1.0, **more: object) -> AsyncIterator[HwStack]:
-    """Sim inside the MAVLink peer, MavlinkLink to it, daemon, Vicon receiver, master paced at
-    ``speed`` × wall clock (the peer's and the link's own timers stay wall-clock); ``more``:
-    more dotted config keys."""
+async def mavlink_stack(speed: float = 1.0, autopilot: str = "ardupilot", **more: object) -> AsyncIterator[HwStack]:
+    """Sim inside the MAVLink peer (an ``autopilot`` flavour), MavlinkLink to it, daemon, Vicon
+    receiver, master paced at ``speed`` × wall clock (the peer's and the link's own timers stay
+    wall-clock); ``more``: more dotted config keys."""
     # link_timeout_s as in configs/mavlink.toml (one lost 1 Hz HEARTBEAT is tolerated), a wall-clock
     # timer: stretched with the telemetry limit, so a silent peer lands before its link is lost
     settings = {"sim.seed": SEED, "drone.link": "mavlink", "drone.link_timeout_s": 2.5 * speed, **more}
     cfg = paced_config(grab_config(**settings), speed)
     sim = SimWorld(cfg)
     vehicle = SimVehicle(sim)
-    peer = MavlinkPeer(vehicle, vehicle, autopilot="ardupilot")
+    peer = MavlinkPeer(vehicle, vehicle, autopilot=autopilot)
     await peer.start()
     async with hw_stack(cfg, sim, vehicle, peer, lambda: len(peer.received), speed) as stack:
         yield stack
