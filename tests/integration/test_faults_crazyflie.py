@@ -24,7 +24,7 @@ import pytest
 
 from slingdrone_server.core.flightplan.plans import evaluate
 from slingdrone_server.core.geometry import Pose
-from slingdrone_server.core.slingshot.rules import STALE_LAND_FACTOR, TIMEOUT_GRACE_S
+from slingdrone_server.core.slingshot.rules import STALE_LAND_FACTOR
 from slingdrone_server.core.snapshot import Mode
 from slingdrone_server.core.safety import geofence
 from slingdrone_server.core.vehicle import EmergencyStop, ExternalPose, FlyTrajectory, GoTo, Land, Stop, Telemetry
@@ -39,7 +39,13 @@ from tests.integration.test_hw_crazyflie_scenario import (
 )
 from tests.peers import crtp_codec as c
 from tests.peers.crtp_peer import CrtpPeer, ReceivedPacket
-from tests.peers.hw_stack import HwStack, entering, fly_to_deliver_in_a_draft
+from tests.peers.hw_stack import (
+    HwStack,
+    entering,
+    estop_of_a_swapped_take_off,
+    fly_to_deliver_in_a_draft,
+    swap_drone_and_hand,
+)
 from tests.peers.scenario_watch import WAIT_S, Mark
 from tests.peers.sim_vehicle import SimVehicle
 
@@ -309,10 +315,6 @@ async def test_a_half_metre_jump_is_gated_in_every_mode_never_sent_as_extpos_and
 
 # ----- names swapped, on a vehicle that fuses what it is sent -----
 
-def swap(bodies: dict[str, Pose]) -> dict[str, Pose]:
-    return {**bodies, "drone": bodies["hand"], "hand": bodies["drone"]}
-
-
 @fault("names swapped", "crazyflie", "HOVER", "SLINGSHOT", "PROJECTILE", "SEARCH", "RETURN")
 @modes(CYCLE)
 async def test_swapped_names_are_gated_never_fused_by_the_vehicle_and_land_where_it_is(mode: Mode) -> None:
@@ -325,7 +327,7 @@ async def test_swapped_names_are_gated_never_fused_by_the_vehicle_and_land_where
         since = stack.watch.marks.index(entered) + 1
         here_m = stack.sim.world.drone_position_m
         swapped_n = len(stack.peer.packets)
-        stack.sim.emitter.fault = swap
+        stack.sim.emitter.fault = swap_drone_and_hand
         offsets: list[float] = []
 
         def idle() -> Mark | None:
@@ -353,23 +355,10 @@ async def test_names_swapped_before_take_off_on_a_fusing_vehicle_are_an_estop_wh
     check agrees: the vehicle climbs on and on, flying the hand's position. Mocap of the
     `drone` body (the hand) does not rise: e-stop when the core ends the take-off (F14)."""
     async with crazyflie_stack(SPEED, **{"sim.fuse_extpos": True}) as stack:
-        stack.sim.emitter.fault = swap
-        top: list[float] = []
-
-        def stopped() -> Mark | None:
-            top.append(stack.sim.world.drone_position_m[2])
-            return next((m for m in stack.watch.marks if m.transition.to_mode is Mode.ESTOP), None)
-        estop = await stack.watch.until(stopped)
+        estop, top_m = await estop_of_a_swapped_take_off(stack)
         got = await stack.peer.wait_for(is_supervisor_stop, timeout_s=WAIT_S)
         await stack.watch.tick_at(estop.transition.t_s + 1.0)
-    reasons = stack.watch.reasons()
-    takeoff = stack.watch.marks[0].transition
-    assert [m.transition.to_mode for m in stack.watch.marks] == [Mode.TAKEOFF, Mode.ESTOP], reasons
-    assert estop.transition.reason.startswith("e-stop: take-off not seen by mocap: the drone body rose 0.0"), reasons
-    limit_s = stack.sim.config.drone.takeoff_duration_s + TIMEOUT_GRACE_S
-    assert limit_s <= estop.transition.t_s - takeoff.t_s < limit_s + 0.1
-    assert stack.sim.firmware.fused is not None and stack.sim.firmware.fused.poses_fused > 50  # it flew the hand
-    assert max(top) > 0.3, max(top)  # the vehicle climbed past p_des' 0.35 m above the hand...
+    assert top_m > 0.3, top_m  # the vehicle climbed past p_des' 0.35 m above the hand...
     assert len(got) == 1 and not [p for p in stack.peer.packets[stack.peer.packets.index(got[0]):]
                                   if p.port == c.PORT_SETPOINT_HL]  # ...and then nothing flew it
     assert stack.sim.firmware.estop_latched and not stack.sim.world.motors_on

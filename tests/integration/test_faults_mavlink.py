@@ -27,7 +27,14 @@ from tests.integration.test_faults_sim import fault, one_frame_jump
 from tests.integration.test_hw_mavlink_scenario import (
     HOLD_MASK, POSE, SETPOINT, after, commands_long, is_force_disarm, mavlink_stack, ned_of, within,
 )
-from tests.peers.hw_stack import HwStack, entered_unspoilt, fly_to_deliver_in_a_draft, spoilt, unspoilt_run
+from tests.peers.hw_stack import (
+    HwStack,
+    entered_unspoilt,
+    fly_to_deliver_in_a_draft,
+    spoilt,
+    swap_drone_and_hand,
+    unspoilt_run,
+)
 from tests.peers.mavlink_peer import world
 from tests.peers.scenario_watch import Mark
 
@@ -223,10 +230,6 @@ async def test_seventy_degree_roll_in_flight_is_a_force_disarm_with_nothing_afte
 
 # ----- mocap that lies: swapped names, a tracking flip -----
 
-def _swap(bodies: dict[str, Pose]) -> dict[str, Pose]:
-    return {**bodies, "drone": bodies["hand"], "hand": bodies["drone"]}
-
-
 @fault("names swapped", "mavlink", "HOVER", "SLINGSHOT", "PROJECTILE", "SEARCH", "RETURN")
 @pytest.mark.parametrize("mode", (Mode.HOVER, Mode.SLINGSHOT, Mode.PROJECTILE, Mode.SEARCH, Mode.RETURN),
                          ids=lambda m: m.name)
@@ -236,7 +239,7 @@ async def test_swapped_drone_and_hand_names_land_with_one_nav_land(mode: Mode) -
     1.3 m away, a step no drone flies in a frame), and no vision pose of it is sent (F13)."""
     async with stack_in(mode, **{"sim.fuse_extpos": True}) as (stack, fault_s):
         swapped_usec = (stack.master.now() - 0.1) * 1e6  # poses of frames from before may still come
-        stack.sim.emitter.fault = _swap
+        stack.sim.emitter.fault = swap_drone_and_hand
         land = await stack.watch.reach(Mode.LANDING, since=len(stack.watch.marks) - 1)
         await within(stack.peer.wait_until(lambda: stack.peer.commands(NAV_LAND)))
         await stack.watch.tick_at(land.transition.t_s + 0.5 * SPEED)

@@ -8,15 +8,9 @@ sent (``sim.fuse_extpos``), the vehicle climbs on the hand's pose: that take-off
 
 from __future__ import annotations
 
-from slingdrone_server.core.geometry import Pose
 from slingdrone_server.core.snapshot import Mode
-from slingdrone_server.core.slingshot.rules import TIMEOUT_GRACE_S
 from tests.integration.test_hw_mavlink_scenario import commands_long, is_force_disarm, mavlink_stack
-from tests.peers.scenario_watch import Mark
-
-
-def swap(bodies: dict[str, Pose]) -> dict[str, Pose]:
-    return {**bodies, "drone": bodies["hand"], "hand": bodies["drone"]}
+from tests.peers.hw_stack import estop_of_a_swapped_take_off
 
 
 async def test_a_px4_take_off_that_climbs_after_its_offboard_warm_up_is_not_stopped() -> None:
@@ -32,18 +26,6 @@ async def test_a_px4_take_off_that_climbs_after_its_offboard_warm_up_is_not_stop
 
 async def test_names_swapped_before_a_px4_take_off_on_a_fusing_ekf_are_an_estop() -> None:
     async with mavlink_stack(1.0, autopilot="px4", **{"sim.fuse_extpos": True}) as stack:
-        stack.sim.emitter.fault = swap
-        top: list[float] = []
-
-        def stopped() -> Mark | None:
-            top.append(stack.sim.world.drone_position_m[2])
-            return next((m for m in stack.watch.marks if m.transition.to_mode is Mode.ESTOP), None)
-        estop = await stack.watch.until(stopped)
+        _, top_m = await estop_of_a_swapped_take_off(stack)
         await stack.peer.wait_until(lambda: any(map(is_force_disarm, commands_long(stack.peer.received))))
-    reasons = stack.watch.reasons()
-    assert stack.watch.modes() == ["TAKEOFF", "ESTOP"], reasons
-    assert estop.transition.reason.startswith("e-stop: take-off not seen by mocap: the drone body rose 0.0"), reasons
-    limit_s = stack.sim.config.drone.takeoff_duration_s + TIMEOUT_GRACE_S
-    assert limit_s <= estop.transition.t_s - stack.watch.marks[0].transition.t_s < limit_s + 0.1
-    assert stack.sim.firmware.fused is not None and stack.sim.firmware.fused.poses_fused > 50
-    assert max(top) > 0.3, max(top)  # the vehicle had climbed on the hand's pose
+    assert top_m > 0.3, top_m  # the vehicle had climbed on the hand's pose

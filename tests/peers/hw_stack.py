@@ -17,8 +17,9 @@ from dataclasses import dataclass, field
 from typing import Any, TypeVar
 
 from slingdrone_server.config import SlingDroneConfig, replace
-from slingdrone_server.core.geometry import Vec3
+from slingdrone_server.core.geometry import Pose, Vec3
 from slingdrone_server.core.safety import arena_box
+from slingdrone_server.core.slingshot.rules import TIMEOUT_GRACE_S
 from slingdrone_server.core.snapshot import Mode
 from slingdrone_server.core.vehicle import DroneCommand
 from slingdrone_server.drones.base import make_link
@@ -207,3 +208,28 @@ async def fly_to_deliver_in_a_draft(stack: HwStack) -> list[Vec3]:
     modes = {m.transition.to_mode for m in stack.watch.marks}
     assert FLIGHT_MODES_IN_DRAFT <= modes and Mode.ESTOP not in modes, stack.watch.reasons()
     return out
+
+
+def swap_drone_and_hand(bodies: dict[str, Pose]) -> dict[str, Pose]:
+    """Mocap with the `drone` and `hand` names swapped (docs/safety.md F1, F13, F14)."""
+    return {**bodies, "drone": bodies["hand"], "hand": bodies["drone"]}
+
+
+async def estop_of_a_swapped_take_off(stack: HwStack) -> tuple[Mark, float]:
+    """Names swapped from the start on a vehicle that fuses the pose it is sent: the e-stop
+    the take-off check fires when the core ends the take-off (F14; waits for it and checks it),
+    and the highest the vehicle truly climbed by then, on the hand's pose."""
+    stack.sim.emitter.fault = swap_drone_and_hand
+    top = [0.0]
+
+    def stopped() -> Mark | None:
+        top[0] = max(top[0], stack.sim.world.drone_position_m[2])
+        return next((m for m in stack.watch.marks if m.transition.to_mode is Mode.ESTOP), None)
+    estop = await stack.watch.until(stopped)
+    reasons = stack.watch.reasons()
+    assert stack.watch.modes() == ["TAKEOFF", "ESTOP"], reasons
+    assert estop.transition.reason.startswith("e-stop: take-off not seen by mocap: the drone body rose 0.0"), reasons
+    limit_s = stack.sim.config.drone.takeoff_duration_s + TIMEOUT_GRACE_S
+    assert limit_s <= estop.transition.t_s - stack.watch.marks[0].transition.t_s < limit_s + 0.1
+    assert stack.sim.firmware.fused is not None and stack.sim.firmware.fused.poses_fused > 50  # it flew the hand
+    return estop, top[0]
