@@ -62,10 +62,18 @@ class JumpGate:
     noise_m: float = 0.0
     frame_period_s: float = 0.0
 
-    def reach_m(self, dt_s: float) -> float:
-        """How far the drone can have moved in ``dt_s``: farther is a jump."""
+    def reach_m(self, t_s: float, frame: int | None, since_t_s: float, since_frame: int | None) -> float:
+        """How far the drone can have moved between two samples: farther is a jump. The time
+        between them is mocap's own, by frame numbers when both have one (arrival stamps
+        stretch with any stall of the reader, and a stretched gap would let a swapped body in
+        as motion), else by arrival."""
         if self.speed_mps == math.inf:
             return self.limit_m
+        if self.frame_period_s > 0.0 and frame is not None and since_frame is not None and (
+                0 < frame - since_frame < FRAME_RESTART_GAP):
+            dt_s = (frame - since_frame) * self.frame_period_s
+        else:
+            dt_s = t_s - since_t_s
         return min(self.limit_m, self.noise_m + self.speed_mps * max(dt_s, self.frame_period_s))
 
 
@@ -194,10 +202,10 @@ class BodyTracker:
         frames, jump_m = 1, math.sqrt(from_last_sq)
         if pending is not None:
             from_pending_sq = _dist_sq(p, pending[0])
-            reach_m = gate.reach_m(self._mocap_dt_s(t_s, frame, pending[3], pending[4]))
+            reach_m = gate.reach_m(t_s, frame, pending[3], pending[4])
             if from_pending_sq < from_last_sq and from_pending_sq < reach_m * reach_m:
                 frames, jump_m = pending[1] + 1, pending[2]
-        reach_m = gate.reach_m(self._mocap_dt_s(t_s, frame, self._last_t_s, self._last_frame))
+        reach_m = gate.reach_m(t_s, frame, self._last_t_s, self._last_frame)
         if frames == 1 and from_last_sq < reach_m * reach_m:
             self._pending = None  # a glitch of some frames, over
             return False
@@ -210,16 +218,6 @@ class BodyTracker:
         self._pending = (p, frames, jump_m, t_s, frame)
         self.stats.jumped += 1
         return True
-
-    def _mocap_dt_s(self, t_s: float, frame: int | None, since_t_s: float, since_frame: int | None) -> float:
-        """Mocap's own time between two samples: by their frame numbers when both have one
-        (arrival stamps stretch with any stall of the reader, and a stretched gap would let a
-        swapped body in as motion), else by arrival."""
-        period_s = self.jump_gate.frame_period_s if self.jump_gate is not None else 0.0
-        if period_s > 0.0 and frame is not None and since_frame is not None and (
-                0 < frame - since_frame < FRAME_RESTART_GAP):
-            return (frame - since_frame) * period_s
-        return t_s - since_t_s
 
     @property
     def pending_jump_m(self) -> float:

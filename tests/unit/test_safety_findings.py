@@ -171,8 +171,10 @@ def test_a_step_faster_than_the_drone_can_fly_is_a_jump_below_half_a_metre() -> 
 
 def test_the_gate_passes_motion_the_drone_can_fly_even_when_frames_bunch() -> None:
     gate = JumpGate(0.5, 10, speed_mps=3.0, noise_m=0.02, frame_period_s=0.01)
-    assert gate.reach_m(0.0) == pytest.approx(0.05) and gate.reach_m(0.01) == pytest.approx(0.05)
-    assert gate.reach_m(0.1) == pytest.approx(0.32) and gate.reach_m(1.0) == 0.5
+    def reach_m(dt_s: float) -> float:  # by arrival: no frame numbers
+        return gate.reach_m(dt_s, None, 0.0, None)
+    assert reach_m(0.0) == pytest.approx(0.05) and reach_m(0.01) == pytest.approx(0.05)
+    assert reach_m(0.1) == pytest.approx(0.32) and reach_m(1.0) == 0.5
     moving = BodyTracker(max_gap_s=0.25, jump_gate=gate)
     for k in range(100):  # 2.5 m/s, 2.5 cm a frame; every third pair read together after a stall
         t_s = k * 0.01 + (0.009 if k % 3 == 2 else 0.0)

@@ -76,16 +76,17 @@ TAKEOFF_RISE_SHARE = 0.25  # a take-off has shown itself once the drone body ros
 TAKEOFF_RISE_M = 0.10  # ...of its climb, or this far (F14: 10x a hover's jitter)
 
 
-def _risen(st: CoreState) -> bool:
-    """Whether mocap saw the `drone` body rise with the take-off. A body that stays put while
-    the vehicle climbs is not the drone (names swapped, and a vehicle that fuses the pose we
-    send then flies the wrong body's position: F14), or the vehicle did not climb."""
+def _rise(st: CoreState) -> tuple[float, float, bool]:
+    """(how far mocap saw the `drone` body rise since the take-off was commanded, the climb
+    commanded, whether that rise shows the take-off). A body that stays put while the vehicle
+    climbs is not the drone (names swapped, and a vehicle that fuses the pose we send then
+    flies the wrong body's position: F14), or the vehicle did not climb."""
     drone = st.drone_pose()
-    if drone is None:
-        return False
     climb_m = st.p_des[2] - st.takeoff_from_z_m
-    needed_m = min(TAKEOFF_RISE_SHARE * climb_m, TAKEOFF_RISE_M)
-    return drone.position_m[2] - st.takeoff_from_z_m >= needed_m
+    if drone is None:
+        return 0.0, climb_m, False
+    rose_m = drone.position_m[2] - st.takeoff_from_z_m
+    return rose_m, climb_m, rose_m >= min(TAKEOFF_RISE_SHARE * climb_m, TAKEOFF_RISE_M)
 
 
 def _step_nothing(_st: CoreState, _t_s: float) -> None:
@@ -95,15 +96,13 @@ def _step_nothing(_st: CoreState, _t_s: float) -> None:
 def _step_takeoff(st: CoreState, t_s: float) -> None:
     distance_m = st.distance_to_p_des()
     limit_s = st.config.drone.takeoff_duration_s + TIMEOUT_GRACE_S
-    risen = _risen(st)
+    rose_m, climb_m, risen = _rise(st)
     if distance_m <= NEAR_M and risen:
         fire(st, t_s, ev.TakeOffDone(f"takeoff: at p_des ({distance_m:.3f} m)"))
     elif not risen and t_s - st.mode_t0_s >= limit_s and st.fresh_position(
             st.config.mocap.drone_body, t_s) is not None:
-        climb_m = st.p_des[2] - st.takeoff_from_z_m
-        here_m = st.drone_pose().position_m[2] - st.takeoff_from_z_m  # type: ignore[union-attr]
         emergency_stop(st, t_s, (
-            f"e-stop: take-off not seen by mocap: the drone body rose {here_m:.2f} m of {climb_m:.2f} m "
+            f"e-stop: take-off not seen by mocap: the drone body rose {rose_m:.2f} m of {climb_m:.2f} m "
             f"in {t_s - st.mode_t0_s:.1f} s (body names swapped? the vehicle did not climb?)"))
     elif t_s - st.mode_t0_s >= limit_s:
         fire(st, t_s, ev.TakeOffDone(
