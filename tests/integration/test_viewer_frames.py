@@ -7,9 +7,11 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pytest
 
 from slingdrone_server.core.geometry import Pose
 from slingdrone_server.mocap.base import MocapFrame
+from slingdrone_server.outputs.viewer import server as viewer_server
 from slingdrone_server.recording.replay import ReplayLink
 from slingdrone_server.runtime.clock import ReplayClock
 from slingdrone_server.runtime.stack import OutputChoice, Stack
@@ -44,13 +46,20 @@ async def test_a_frame_through_the_daemon_moves_the_drone_before_any_tick() -> N
         await stack.close()
 
 
-async def test_a_frame_moves_drone_hand_holder_and_leash_in_one_window() -> None:
+@pytest.mark.parametrize("at_once", [True, False], ids=["sent-at-once", "flushed"])
+async def test_a_frame_moves_drone_hand_holder_and_leash_in_one_window(
+        at_once: bool, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Both ways a frame leaves: viser's window set to zero (wire.send_at_once), and the
+    flush a viser without that internal gets."""
+    if not at_once:
+        monkeypatch.setattr(viewer_server, "send_at_once", lambda server: False)
     config = viewer_config()
     names = config.mocap
     drone_m, hand_m, holder_m = (0.2, 0.1, 1.0), (0.1, 0.1, 0.8), (0.15, 0.1, 0.9)
     bodies = {names.drone_body: Pose(drone_m), names.hand_body: Pose(hand_m),
               names.holder_body: Pose(holder_m), "cube": Pose((1.0, 1.0, 0.05))}
     async with running_viewer(config) as viewer, ViserWireClient(viewer.url) as client:
+        assert viewer.flushes is not at_once
         await client.wait_for(REPLAY_DONE)
         mark = len(client.messages)
         viewer.on_frame(MocapFrame(0.1, 1, bodies))

@@ -5,6 +5,9 @@ them (viser replays its buffer to a new client; the last message of each kind wi
   nodes leave the same replayed state and the same handle values.
 - A scene that lived through many ticks and mocap frames (every value compared before it was
   sent, most skipped) vs a freshly built scene given only the last snapshot.
+- Sending at once (wire.send_at_once: no 1/60 s window, so no flush) is in force on this viser,
+  and a viser without it leaves the viewer flushing. tests/integration/test_viewer_frames.py
+  shows that frames and ticks reach a client with it.
 """
 
 from __future__ import annotations
@@ -19,7 +22,13 @@ import viser
 from slingdrone_server.core.geometry import Pose, quat_from_euler_xyz
 from slingdrone_server.core.snapshot import Mode
 from slingdrone_server.mocap.base import MocapFrame
-from slingdrone_server.outputs.viewer.wire import fast_writes, set_array_prop, set_position, set_wxyz
+from slingdrone_server.outputs.viewer.wire import (
+    fast_writes,
+    send_at_once,
+    set_array_prop,
+    set_position,
+    set_wxyz,
+)
 from tests.integration.viewer_support import (
     ViserWireClient,
     is_type,
@@ -100,6 +109,14 @@ async def test_fast_writes_leave_what_the_public_setters_leave() -> None:
             set_position(fast, (0.0, 0.0, 0.0), True)
     finally:
         server.stop()
+
+
+async def test_the_viewer_sends_each_window_at_once_or_keeps_flushing() -> None:
+    async with running_viewer(viewer_config()) as viewer:
+        assert not viewer.flushes  # this viser has the window: a frame costs one wake, not two
+        window_s = viewer._server._websock_server._broadcast_buffer.window_duration_sec  # type: ignore[union-attr]
+        assert window_s == 0.0
+    assert not send_at_once(object())  # type: ignore[arg-type]  # no such internals: the caller flushes
 
 
 def _ticks(config: Any) -> list[Any]:

@@ -29,6 +29,7 @@ from .access import FlightAccess
 from .gui import PULL_HELP, GuiPanel, QuestionnaireDone, QuestionnairePanel, TokenPrompt
 from .pull import PULL_PER_GIZMO, PullHandle
 from .scene import Node, SceneView
+from .wire import send_at_once
 
 log = logging.getLogger(__name__)
 
@@ -64,6 +65,7 @@ class ViewerOutput(NullObserver):
         self._pull = PullHandle()  # viser's loop thread only
         self._access = FlightAccess(config.feed.token or None)  # viser's loop thread only
         self.publish_count = 0  # ticks rendered (replay checks the viewer saw every one)
+        self.flushes = True  # False once viser sends each window unasked (wire.send_at_once)
 
     @property
     def port(self) -> int:
@@ -87,6 +89,7 @@ class ViewerOutput(NullObserver):
         self._loop = asyncio.get_running_loop()
         # The constructor binds the socket and waits for viser's thread: keep it off our loop.
         self._server = await self._loop.run_in_executor(None, self._make_server)
+        self.flushes = not send_at_once(self._server)
         self._scene = SceneView(self._server.scene, self._config)
         let_go = self._let_go if self._hand_control is not None else None
         self._gui = GuiPanel(self._server.gui, self._submit, let_go, self._pull_help())
@@ -153,20 +156,25 @@ class ViewerOutput(NullObserver):
             self._gui.update(snapshot)
             if self._gizmo is not None and not self._dragging:
                 self._gizmo.show(_gizmo_home(snapshot))
-        # flush: no waiting out viser's 1/60 s window (mocap → browser p50 ~11 ms → ~2 ms).
-        self._server.flush()
+        self._send_now()
         self.publish_count += 1
 
     def on_frame(self, frame: MocapFrame) -> None:
         """Each mocap frame, before the core sees it: move the tracked bodies now, as one
-        atomic window flushed at once (viser's thread sends it; the tick redraws the rest)."""
+        atomic window sent at once (viser's thread sends it; the tick redraws the rest)."""
         scene, server = self._scene, self._server
         if scene is None or server is None:
             return
         with server.atomic():
             moved = scene.move_bodies(frame.bodies)
         if moved:
-            server.flush()
+            self._send_now()
+
+    def _send_now(self) -> None:
+        """What was queued goes out now, not after viser's 1/60 s window (mocap → browser p50
+        ~11 ms → ~2 ms): by itself with the zero window, else by a flush."""
+        if self.flushes and self._server is not None:
+            self._server.flush()
 
     def show_study_target(self, label: str, target_m: Vec3 | None) -> None:
         """A study's open trial ("target k/N" at ``target_m``; None hides it). Daemon loop."""
@@ -174,7 +182,7 @@ class ViewerOutput(NullObserver):
             return
         self._scene.show_study_target(label, target_m)
         self._gui.show_study(label if target_m is not None else "")
-        self._server.flush()
+        self._send_now()
 
     def offer_questionnaire(self, sheet: str, statements: tuple[tuple[int, str], ...], scale: tuple[int, int],
                             submit: QuestionnaireDone | None) -> None:

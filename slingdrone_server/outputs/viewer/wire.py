@@ -13,6 +13,8 @@ These are viser internals (1.x): :func:`fast_writes` checks once per handle that
 there and the viewer falls back to the public setters when they are not (or the node was
 removed, which the public setter refuses loudly). tests/unit/test_viewer_fast_scene.py holds
 both paths to the same client-visible state.
+
+:func:`send_at_once` is the other internal: the broadcast buffer's message window.
 """
 
 from __future__ import annotations
@@ -76,3 +78,19 @@ def set_array_prop(handle: viser.SceneNodeHandle, name: str, value: np.ndarray, 
     stored = value.copy()  # neither the caller's array nor the one queued: both may be reused
     setattr(impl.props, name, stored)
     impl.api._queue_scene_message(_messages.SceneNodeUpdateMessage(impl.name, {name: stored.copy()}))
+
+
+def send_at_once(server: viser.ViserServer) -> bool:
+    """Let viser send each window of messages as soon as it is queued, without a flush.
+
+    After each window, viser's sender waits out ``window_duration_sec`` (1/60 s) unless it is
+    flushed. A flush wakes viser's thread a second time: ``call_soon_threadsafe`` is a
+    self-pipe write, and the write hands it the GIL. With a zero window, the wake from the end
+    of the atomic block is enough. That is one GIL hand-over fewer per mocap frame and per tick
+    (bench ``daemon``: datagram → viewer p99 4.1–4.7 → 2.5–3.0 ms). Returns False when this
+    viser has no such buffer: the caller then keeps flushing."""
+    buffer = getattr(getattr(server, "_websock_server", None), "_broadcast_buffer", None)
+    if not isinstance(getattr(buffer, "window_duration_sec", None), float):
+        return False
+    buffer.window_duration_sec = 0.0  # type: ignore[union-attr]
+    return True
