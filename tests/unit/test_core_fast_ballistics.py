@@ -10,7 +10,7 @@ import numpy as np
 from slingdrone_server.config import BallisticsConfig
 from slingdrone_server.core.ballistics.closed_form import quadratic_flight
 from slingdrone_server.core.ballistics.ode import drag_per_m
-from slingdrone_server.core.ballistics.path import finish, volume_barrier
+from slingdrone_server.core.ballistics.path import finish, point_barrier, volume_barrier
 from slingdrone_server.core.ballistics.throw import _quadratic_path, v0_from_displacement
 from slingdrone_server.core.geometry import Box, Sphere
 
@@ -35,12 +35,23 @@ def test_sphere_barrier_is_numpys_norm() -> None:
     assert np.array_equal(volume_barrier(sphere)(points), expected)
 
 
+def test_point_barrier_has_the_bits_of_a_one_row_volume_barrier() -> None:
+    rng = random.Random(5)
+    for _ in range(20000):
+        center = (rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(0, 3))
+        p = (rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(0, 3))
+        size = tuple(rng.choice([rng.uniform(0, 0.5), 0.0, 1e-6]) for _ in range(3))
+        for obj in (Sphere("s", center, size[0]), Box("b", tuple(c - s for c, s in zip(center, size)),
+                                                          tuple(c + 2 * s for c, s in zip(center, size)))):
+            assert point_barrier(obj)(p) == float(volume_barrier(obj)(np.array([p]))[0]), obj
+
+
 def test_end_search_with_and_without_the_scalar_path_agree() -> None:
     """``finish`` on a Path with ``position_at`` (the root finder's shortcut) and without it."""
     rng = random.Random(17)
     cfg = BallisticsConfig()
     arena = Box("arena", (-2.5, -2.5, 0.0), (2.5, 2.5, 3.0))
-    hits = 0
+    hits = crates = 0
     for _ in range(150):
         start = (rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), rng.uniform(0.6, 1.5))
         v0 = v0_from_displacement((rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1),
@@ -48,8 +59,11 @@ def test_end_search_with_and_without_the_scalar_path_agree() -> None:
         fast_path = _quadratic_path(start, v0, cfg)
         t_land = rng.uniform(0.3, 1.0) * min(fast_path.floor_time_s, 2.0)
         on_path = fast_path.positions(np.array([t_land]))[0]  # an object where it flies past
+        crate_at = fast_path.positions(np.array([rng.uniform(0.2, 1.0) * t_land]))[0]
+        half = rng.uniform(0.03, 0.2)
+        crate = Box("crate", tuple(crate_at - half + rng.gauss(0, 0.03)), tuple(crate_at + half))
         objects = (Sphere("target", tuple(on_path + np.array([rng.gauss(0, 0.05) for _ in range(3)])),
-                          rng.uniform(0.05, 0.3)),) + tuple(
+                          rng.uniform(0.05, 0.3)),) + (crate,) * (rng.random() < 0.5) + tuple(
             Sphere(f"o{i}", (rng.uniform(-2.4, 2.4), rng.uniform(-2.4, 2.4), rng.uniform(0.0, 1.0)),
                    rng.uniform(0.05, 0.4)) for i in range(rng.randint(0, 3)))
         assert fast_path.position_at is not None
@@ -60,4 +74,5 @@ def test_end_search_with_and_without_the_scalar_path_agree() -> None:
         assert (fast.end, fast.end_m, fast.flight_time_s, fast.hit_object) == (
             plain.end, plain.end_m, plain.flight_time_s, plain.hit_object)
         hits += fast.hit_object is not None
-    assert hits > 40 and drag_per_m(cfg) > 0.0  # the root finder ran on object hits
+        crates += fast.hit_object == "crate"
+    assert hits > 40 and crates > 10 and drag_per_m(cfg) > 0.0  # the root finder ran on both kinds

@@ -10,6 +10,7 @@ position function plus its floor and apex times. The end search is model-indepen
   entry time is refined by Brent's method on the barrier (signed distance) so the end
   point lies on the surface. A graze shallower than ~size/128 between samples can be missed,
   and the grid is capped at MAX_FINE_SAMPLES, so on a 10 m flight objects under ~1 cm may be.
+  Brent's steps evaluate the barrier of one point in floats (:func:`point_barrier`).
 """
 
 from __future__ import annotations
@@ -90,6 +91,24 @@ def volume_barrier(obj: Sphere | Box) -> Barrier:
     return lambda p: np.max(np.abs(p - mid) - half, axis=-1)
 
 
+def point_barrier(obj: Sphere | Box) -> Callable[[Vec3], float]:
+    """:func:`volume_barrier` of one point, in floats: the same IEEE operations in the same
+    order (numpy sums a row of three left to right), so the same bits (tested). The root
+    finder asks for one point per step, and a 1-row array costs several numpy calls."""
+    if isinstance(obj, Sphere):
+        (cx, cy, cz), radius = obj.center_m, obj.radius_m
+
+        def sphere(p: Vec3) -> float:
+            dx, dy, dz = p[0] - cx, p[1] - cy, p[2] - cz
+            return math.sqrt(dx * dx + dy * dy + dz * dz) - radius
+
+        return sphere
+    (ax, ay, az), (bx, by, bz) = obj.min_m, obj.max_m
+    mx, my, mz = (ax + bx) / 2, (ay + by) / 2, (az + bz) / 2
+    hx, hy, hz = (bx - ax) / 2, (by - ay) / 2, (bz - az) / 2
+    return lambda p: max(abs(p[0] - mx) - hx, abs(p[1] - my) - hy, abs(p[2] - mz) - hz)
+
+
 def _row_norms(d: np.ndarray) -> np.ndarray:
     return np.sqrt(np.add.reduce(d * d, axis=-1))
 
@@ -106,10 +125,15 @@ def _volume_size_m(obj: Sphere | Box) -> float:
     return min(b - a for a, b in zip(obj.min_m, obj.max_m)) / 2
 
 
-def _root_s(path: Path, barrier: Barrier, t_in_s: float, t_out_s: float) -> float:
-    """The time in [t_in, t_out] where ``barrier`` crosses 0 (≥ 0 at t_in, ≤ 0 at t_out)."""
+def _root_s(path: Path, barrier: Barrier, t_in_s: float, t_out_s: float,
+            point: Callable[[Vec3], float] | None = None) -> float:
+    """The time in [t_in, t_out] where ``barrier`` crosses 0 (≥ 0 at t_in, ≤ 0 at t_out);
+    ``point`` is the same barrier for one point (:func:`point_barrier`)."""
     at = path.position_at
-    if at is not None:
+    if at is not None and point is not None:
+        def f(t_s: float) -> float:
+            return point(at(t_s))
+    elif at is not None:
         def f(t_s: float) -> float:
             return float(barrier(np.array([at(t_s)]))[0])  # (1, 3) C order, as positions gives
     else:
@@ -187,7 +211,8 @@ def _object_hit(
         barrier = volume_barrier(obj)
         hits = np.flatnonzero(barrier(fine) <= 0.0)
         if hits.size and (best is None or times[hits[0] - 1] < best[0]):
-            t_hit = _root_s(path, barrier, float(times[hits[0] - 1]), float(times[hits[0]]))
+            t_in_s, t_out_s = float(times[hits[0] - 1]), float(times[hits[0]])
+            t_hit = _root_s(path, barrier, t_in_s, t_out_s, point_barrier(obj))
             if best is None or t_hit < best[0]:
                 best = (t_hit, obj.name)
     return best
