@@ -24,6 +24,7 @@ _Part = Callable[[Any, list[bytes]], None]  # appends the bytes of one value of 
 _LEN = struct.Struct("<I")
 _FLOAT = struct.Struct("<cd")
 _FLOAT_ONLY = frozenset({float})
+_FLOAT_RUN_MAX = 8  # float tuples up to this long get a packer of their own (Vec3, Quat, spans)
 
 
 class ExactEncoder:
@@ -34,7 +35,7 @@ class ExactEncoder:
             float: _float, bool: _bool, int: _int, str: _str, type(None): _none,
             tuple: self._tuple, list: self._list, dict: self._dict,
         }  # fmt: skip
-        self._floats: dict[int, tuple[bytes, struct.Struct]] = {}
+        self._floats: dict[int, struct.Struct] = {}  # short float tuples by length: tag, length, values
 
     def encode(self, value: Any) -> bytes:
         out: list[bytes] = []
@@ -63,23 +64,35 @@ class ExactEncoder:
         head = b"D" + _sized(cls.__qualname__.encode())
         names = [f.name for f in dataclasses.fields(cls)]
         fields = operator.attrgetter(*names) if len(names) > 1 else lambda v: [getattr(v, n) for n in names]
-        parts, new_part = self._parts, self._new_part
+        parts, new_part, pack_float, tuple_part = self._parts, self._new_part, _FLOAT.pack, self._tuple
 
         def part(value: Any, out: list[bytes]) -> None:
             out.append(head)
             for field_value in fields(value):  # _add, inlined: a snapshot has ~40 fields in all
-                (parts.get(type(field_value)) or new_part(type(field_value)))(field_value, out)
+                kind = type(field_value)
+                if kind is float:  # the commonest two, without a lookup and a call
+                    out.append(pack_float(b"f", field_value))
+                elif kind is tuple:
+                    tuple_part(field_value, out)
+                else:
+                    (parts.get(kind) or new_part(kind))(field_value, out)
 
         return part
 
     def _tuple(self, value: tuple[Any, ...], out: list[bytes]) -> None:
         n = len(value)
-        if n and set(map(type, value)) <= _FLOAT_ONLY:  # Vec3, Quat: the common case
-            packed = self._floats.get(n)
-            if packed is None:
-                packed = self._floats[n] = (b"d" + _LEN.pack(n), struct.Struct(f"<{n}d"))
-            out.append(packed[0])
-            out.append(packed[1].pack(*value))
+        if 0 < n <= _FLOAT_RUN_MAX:  # Vec3, Quat: the common case, tag and length in one pack
+            for item in value:
+                if type(item) is not float:
+                    break
+            else:
+                packer = self._floats.get(n)
+                if packer is None:
+                    packer = self._floats[n] = struct.Struct(f"<cI{n}d")
+                out.append(packer.pack(b"d", n, *value))
+                return
+        elif n and set(map(type, value)) <= _FLOAT_ONLY:
+            out.append(b"d" + _LEN.pack(n) + struct.pack(f"<{n}d", *value))
             return
         out.append(b"(" + _LEN.pack(n))
         for item in value:

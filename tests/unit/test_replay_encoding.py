@@ -114,3 +114,15 @@ class Colour(Enum):
 
 def test_enum_aliases_are_the_same_member() -> None:
     assert encode(Colour.CRIMSON) == encode(Colour.RED)
+
+
+def test_float_tuples_of_any_length_are_their_doubles_and_mixed_ones_are_not() -> None:
+    """Short float tuples have a packer of their own (tag and length in one struct), longer
+    ones the plain pack: both must give the one documented layout, inside a dataclass too."""
+    for n in range(1, 13):
+        values = tuple(0.1 * i - 3.0 for i in range(n))
+        assert encode(values) == b"d" + struct.pack("<I", n) + struct.pack(f"<{n}d", *values)
+    pose = Pose((0.1, 0.2, 1.0), (0.0, 0.6, 0.0, 0.8))
+    assert encode(pose).endswith(encode(pose.position_m) + encode(pose.orientation))
+    assert encode((1.0, 2, 3.0)) != encode((1.0, 2.0, 3.0))  # an int is not packed as a double
+    assert encode((1.0, True)) != encode((1.0, 1.0))
