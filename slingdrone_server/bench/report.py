@@ -2,7 +2,7 @@
 
 Goal: the report of a 30-minute recording in ≤ 20 s. The input is a `demo` recording (grab
 scenario, Foxglove channels included): its ticks come from the recorder's per-tick summary
-(``/daemon/summary``), so the report does not replay the mocap. ``--quick`` records 60 s and
+(``/daemon/summary``), so the report does not replay the mocap. ``--quick`` records 15 s and
 scales the goal by duration. Baselines, timed in the same run on the same file: one read-only
 pass over its messages (the lean MCAP reader replay uses), so ``report_vs_read`` is a ratio of
 like with like; and the report as an older recording without the summary gets it, its ticks
@@ -28,6 +28,7 @@ from ..study.summary import report_json, session_trials
 
 GOAL_S = 20.0
 GOAL_DURATION_S = 1800.0  # the goal is for a 30-minute recording
+QUICK_DURATION_S = 15.0  # --quick: with the other sections, `bench --quick` stays under a minute
 
 
 def _timed(fn: Callable[[], Any]) -> tuple[float, Any]:
@@ -61,7 +62,7 @@ def _report_once(path: Path) -> tuple[dict[str, Any], Recording]:
 
 
 def run(quick: bool) -> dict[str, Any]:
-    duration_s, repeats = (60.0, 1) if quick else (GOAL_DURATION_S, 2)
+    duration_s, repeats = (QUICK_DURATION_S, 1) if quick else (GOAL_DURATION_S, 2)
     with tempfile.TemporaryDirectory() as folder:
         path = Path(folder) / "demo.mcap"
         record_s, _ = _timed(lambda: demo_recording(path, duration_s))

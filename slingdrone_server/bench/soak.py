@@ -11,6 +11,8 @@ the daemon could sustain at that point of the hour (≥ ``loop.tick_rate_hz`` = 
 time even under tracemalloc); a leak or a growing structure shows as a falling rate.
 The battery drains at ``SOAK_DRAIN_VPS`` (a pack swapped on time): at the default drain the
 low-battery rule lands the drone after ~24 min and the rest of the hour would be idle.
+``--quick`` simulates 10 s (two windows, before the scripted person's first grab): a smoke
+run of the sampler, not a soak.
 """
 
 from __future__ import annotations
@@ -26,7 +28,7 @@ from ..resources import shipped_config
 from ..runtime.demo import DemoOptions, DemoRun
 
 FULL_SIM_S = 3600.0
-QUICK_SIM_S = 30.0
+QUICK_SIM_S = 10.0  # two 5 s windows: the whole `bench --quick` stays under a minute
 WINDOW_SIM_S = {True: 5.0, False: 60.0}
 SAMPLE_WALL_S = 0.05
 SOAK_DRAIN_VPS = 0.0002  # 4.1 V → ~3.3 V loaded after an hour: above the 3.1 V landing voltage

@@ -81,18 +81,29 @@ def running_demo() -> Iterator[int]:
 
 
 @contextlib.asynccontextmanager
-async def xr_page(url: str) -> AsyncIterator[Any]:
+async def chromium() -> AsyncIterator[Any]:
+    """One headless Chromium for both views (a launch is seconds of a quick run)."""
     from playwright.async_api import async_playwright
 
     async with async_playwright() as p:
         browser = await p.chromium.launch(executable_path=CHROMIUM, args=list(CHROMIUM_ARGS))
         try:
-            page = await browser.new_page(viewport={"width": 1024, "height": 768})
-            await page.goto(url)
-            await page.wait_for_function("document.documentElement.dataset.ready", timeout=READY_TIMEOUT_S * 1000)
-            yield page
+            yield browser
         finally:
             await browser.close()
+
+
+@contextlib.asynccontextmanager
+async def xr_page(browser: Any, url: str) -> AsyncIterator[Any]:
+    """A fresh page (its own context: no state from the other view) at ``url``, once ready."""
+    context = await browser.new_context(viewport={"width": 1024, "height": 768})
+    try:
+        page = await context.new_page()
+        await page.goto(url)
+        await page.wait_for_function("document.documentElement.dataset.ready", timeout=READY_TIMEOUT_S * 1000)
+        yield page
+    finally:
+        await context.close()
 
 
 async def _stats(page: Any) -> dict[str, Any]:
@@ -148,8 +159,8 @@ def _estimate(rows: list[tuple[float, float]]) -> dict[str, Any]:
     return out
 
 
-async def _vr(port: int, window_s: float) -> dict[str, Any]:
-    async with xr_page(f"http://127.0.0.1:{port}/xr/?emulate=quest3") as page:
+async def _vr(browser: Any, port: int, window_s: float) -> dict[str, Any]:
+    async with xr_page(browser, f"http://127.0.0.1:{port}/xr/?emulate=quest3") as page:
         await page.evaluate("p => window.slingdroneXR.device.position.set(...p)", list(HEADSET_THREE))
         await page.click("#enter-vr")
         await page.wait_for_function("window.slingdroneXR.stats().session === 'immersive-vr'",
@@ -157,16 +168,20 @@ async def _vr(port: int, window_s: float) -> dict[str, Any]:
         return await _measure(page, port, window_s)
 
 
-async def _desktop(port: int, window_s: float) -> dict[str, Any]:
-    async with xr_page(f"http://127.0.0.1:{port}/xr/") as page:
+async def _desktop(browser: Any, port: int, window_s: float) -> dict[str, Any]:
+    async with xr_page(browser, f"http://127.0.0.1:{port}/xr/") as page:
         return await _measure(page, port, window_s)
 
 
+async def _both(port: int, window_s: float) -> tuple[dict[str, Any], dict[str, Any]]:
+    async with chromium() as browser:
+        return await _desktop(browser, port, window_s), await _vr(browser, port, window_s)
+
+
 def run(quick: bool) -> dict[str, Any]:
-    window_s = 6.0 if quick else 20.0
+    window_s = 1.5 if quick else 20.0  # quick: ~40 frames a view, so `bench --quick` stays under a minute
     with running_demo() as port:
-        desktop = asyncio.run(_desktop(port, window_s))
-        vr = asyncio.run(_vr(port, window_s))
+        desktop, vr = asyncio.run(_both(port, window_s))
     p99 = vr["latency_ms_p99"]
     return {"window_s": window_s, "vr": vr, "desktop": desktop, "goal_ms": GOAL_MS,
             "vr_vs_desktop_p50": vr["latency_ms_p50"] / max(desktop["latency_ms_p50"], 1e-9),

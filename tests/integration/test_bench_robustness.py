@@ -1,6 +1,6 @@
 """Smoke tests of the ``fuzz``, ``fence`` and ``outcome`` bench sections (quick counts): the
 contract's keys, every datagram/throw/aim accounted for, and the safety figures that must hold
-at any count. ``soak`` is left to `slingdrone bench` (a minute of simulation is its quick run).
+at any count. ``soak`` is left to `slingdrone bench` (10 simulated seconds are its quick run).
 """
 
 from __future__ import annotations
