@@ -23,8 +23,6 @@ import numpy as np
 _Part = Callable[[Any, list[bytes]], None]  # appends the bytes of one value of one type
 _LEN = struct.Struct("<I")
 _FLOAT = struct.Struct("<cd")
-_FLOAT_ONLY = frozenset({float})
-_FLOAT_RUN_MAX = 8  # float tuples up to this long get a packer of their own (Vec3, Quat, spans)
 
 
 class ExactEncoder:
@@ -35,7 +33,7 @@ class ExactEncoder:
             float: _float, bool: _bool, int: _int, str: _str, type(None): _none,
             tuple: self._tuple, list: self._list, dict: self._dict,
         }  # fmt: skip
-        self._floats: dict[int, struct.Struct] = {}  # short float tuples by length: tag, length, values
+        self._floats: dict[int, struct.Struct] = {}  # float tuples by length: tag, length, values
 
     def encode(self, value: Any) -> bytes:
         out: list[bytes] = []
@@ -70,7 +68,7 @@ class ExactEncoder:
             out.append(head)
             for field_value in fields(value):  # _add, inlined: a snapshot has ~40 fields in all
                 kind = type(field_value)
-                if kind is float:  # the commonest two, without a lookup and a call
+                if kind is float:  # the commonest two, without the lookup by type
                     out.append(pack_float(b"f", field_value))
                 elif kind is tuple:
                     tuple_part(field_value, out)
@@ -81,7 +79,7 @@ class ExactEncoder:
 
     def _tuple(self, value: tuple[Any, ...], out: list[bytes]) -> None:
         n = len(value)
-        if 0 < n <= _FLOAT_RUN_MAX:  # Vec3, Quat: the common case, tag and length in one pack
+        if n:  # Vec3, Quat: the common case, tag, length and values in one pack
             for item in value:
                 if type(item) is not float:
                     break
@@ -91,9 +89,6 @@ class ExactEncoder:
                     packer = self._floats[n] = struct.Struct(f"<cI{n}d")
                 out.append(packer.pack(b"d", n, *value))
                 return
-        elif n and set(map(type, value)) <= _FLOAT_ONLY:
-            out.append(b"d" + _LEN.pack(n) + struct.pack(f"<{n}d", *value))
-            return
         out.append(b"(" + _LEN.pack(n))
         for item in value:
             self._add(item, out)

@@ -117,8 +117,8 @@ def test_enum_aliases_are_the_same_member() -> None:
 
 
 def test_float_tuples_of_any_length_are_their_doubles_and_mixed_ones_are_not() -> None:
-    """Short float tuples have a packer of their own (tag and length in one struct), longer
-    ones the plain pack: both must give the one documented layout, inside a dataclass too."""
+    """Float tuples are packed with their tag and length in one struct per length: the one
+    documented layout at every length, inside a dataclass too."""
     for n in range(1, 13):
         values = tuple(0.1 * i - 3.0 for i in range(n))
         assert encode(values) == b"d" + struct.pack("<I", n) + struct.pack(f"<{n}d", *values)

@@ -87,7 +87,7 @@ def send_at_once(server: viser.ViserServer) -> bool:
     flushed. A flush wakes viser's thread a second time: ``call_soon_threadsafe`` is a
     self-pipe write, and the write hands it the GIL. With a zero window, the wake from the end
     of the atomic block is enough. That is one GIL hand-over fewer per mocap frame and per tick
-    (bench ``daemon``: datagram → viewer p99 4.1–4.7 → 2.5–3.0 ms). Returns False when this
+    (bench ``daemon``: datagram → viewer p99 3.8–4.7 → 2.8–3.1 ms). Returns False when this
     viser has no such buffer: the caller then keeps flushing."""
     buffer = getattr(getattr(server, "_websock_server", None), "_broadcast_buffer", None)
     if not isinstance(getattr(buffer, "window_duration_sec", None), float):
