@@ -32,13 +32,14 @@ import pytest
 import websockets
 from pymavlink.dialects.v20 import ardupilotmega as mav2
 
+from slingdrone_server.core.snapshot import Mode
 from slingdrone_server.core.vehicle import Land
 from slingdrone_server.recording.replay import ReplayOptions, replay_file
 from slingdrone_server.sim.loop import SimWorld
 from tests.integration.replay_cli import ROOT, demo_command
 from tests.integration.test_faults_sim import fault
 from tests.peers.crtp_peer import start_peer
-from tests.peers.hw_stack import grab_config
+from tests.peers.hw_stack import grab_config, spoils, unspoilt_run
 from tests.peers.mavlink_peer import MavlinkPeer
 from tests.peers.sim_vehicle import SimVehicle
 
@@ -90,6 +91,16 @@ class Process:
 
     def transitions(self) -> list[tuple[str, str, str]]:
         return [m.groups() for line in self.lines if (m := _TRANSITION.search(line))]
+
+    def entered_unspoilt(self, mode: str) -> bool | None:
+        """Waits for the transition into ``mode``: True, or None if one that spoils the flight
+        came first (``hw_stack.spoils``: a loaded machine starved a real-time run into a hold)."""
+        while True:
+            from_mode, to_mode, reason = self.wait_for(_TRANSITION.pattern).groups()
+            if to_mode == mode:
+                return True
+            if spoils(Mode(from_mode), Mode(to_mode), reason):
+                return None
 
 
 def signalled_demo(tmp_path: Path, speed: str = "4") -> Process:
@@ -247,9 +258,17 @@ async def serve_signalled(
     landed: Callable[[SimWorld, SimVehicle, Any], None],
 ) -> None:
     """serve flies the grab scenario over ``link`` (real time: serve's clock is the loop's) until
-    ``mode``, is signalled, lands (``landed`` checks what the peer got), closes and exits."""
-    async with serving(tmp_path, link) as (serve, sim, vehicle, peer):
-        await asyncio.to_thread(serve.wait_for, rf" -> {mode}: ")
+    ``mode``, is signalled, lands (``landed`` checks what the peer got), closes and exits. A run
+    spoilt before ``mode`` is flown afresh in a folder of its own (``hw_stack.unspoilt_run``)."""
+    folders: list[Path] = []
+
+    def fresh_serving() -> contextlib.AbstractAsyncContextManager[tuple[Process, SimWorld, SimVehicle, Any]]:
+        folders.append(folder := tmp_path / f"run{len(folders)}")
+        folder.mkdir()
+        return serving(folder, link)
+
+    async with unspoilt_run(fresh_serving, lambda run: asyncio.to_thread(run[0].entered_unspoilt, mode),
+                            lambda run: run[0].transitions()) as ((serve, sim, vehicle, peer), _):
         serve.proc.send_signal(sig)
         code = await asyncio.to_thread(serve.finish)
     out = "".join(serve.lines)
@@ -266,7 +285,7 @@ async def serve_signalled(
     assert landing[0][:2] == (was, "LANDING") and landing[0][2].startswith("land: requested"), landing
     assert landing[1][:2] == ("LANDING", "IDLE"), landing
     landed(sim, vehicle, peer)
-    replayed = (await replay_file(tmp_path / "serve.mcap", ReplayOptions())).summary()
+    replayed = (await replay_file(folders[-1] / "serve.mcap", ReplayOptions())).summary()
     assert not replayed["source"]["truncated"] and replayed["recording"]["transitions_match"]
     assert [(t["from"], t["to"]) for t in replayed["recording"]["transitions"]][-2:] == [
         (was, "LANDING"), ("LANDING", "IDLE")]

@@ -138,12 +138,16 @@ ATTEMPTS = 3
 NO_AIM_FLIGHT = (Mode.SLINGSHOT, Mode.RELEASED)  # back to HOVER from these: an aim that flew nothing
 
 
-def spoilt(m: Mark) -> bool:
+def spoils(from_mode: Mode, to_mode: Mode, reason: str) -> bool:
     """A transition no fault under test caused that ends the flight under test (a take-off timed
     out by slow ACKs is not one: HOVER's set-point brings the vehicle to p_des)."""
+    return (to_mode in (Mode.LANDING, Mode.ESTOP) or "stale" in reason
+            or (to_mode is Mode.HOVER and from_mode in NO_AIM_FLIGHT))
+
+
+def spoilt(m: Mark) -> bool:
     tr = m.transition
-    return (tr.to_mode in (Mode.LANDING, Mode.ESTOP) or "stale" in tr.reason
-            or (tr.to_mode is Mode.HOVER and tr.from_mode in NO_AIM_FLIGHT))
+    return spoils(tr.from_mode, tr.to_mode, tr.reason)
 
 
 async def entered_unspoilt(stack: HwStack, mode: Mode) -> Mark | None:
@@ -153,17 +157,25 @@ async def entered_unspoilt(stack: HwStack, mode: Mode) -> Mark | None:
     return None if spoilt(hit) else hit
 
 
+S = TypeVar("S")
+
+
+def _reasons(stack: HwStack) -> object:
+    return stack.watch.reasons()
+
+
 @contextlib.asynccontextmanager
 async def unspoilt_run(
-    make_stack: Callable[[], AbstractAsyncContextManager[HwStack]],
-    reach: Callable[[HwStack], Awaitable[T | None]],
-) -> AsyncIterator[tuple[HwStack, T]]:
+    make_stack: Callable[[], AbstractAsyncContextManager[S]],
+    reach: Callable[[S], Awaitable[T | None]],
+    describe: Callable[[S], object] = _reasons,  # type: ignore[assignment]  # S is HwStack unless given
+) -> AsyncIterator[tuple[S, T]]:
     """A running stack on which ``reach`` got where the fault starts (what it gave: not None).
 
     Even with the limits stretched (:func:`paced_config`) a loaded machine can stall the loop
     long enough to make the core hold or land. A run spoilt so before the fault is not the one
     under test and starts afresh (at most ATTEMPTS runs); the fault phase, the body of the
-    ``async with``, is never repeated."""
+    ``async with``, is never repeated. ``describe``: what a spoilt run did, for the failure."""
     tried = []
     for _ in range(ATTEMPTS):
         async with make_stack() as stack:
@@ -171,7 +183,7 @@ async def unspoilt_run(
             if got is not None:
                 yield stack, got
                 return
-        tried.append(stack.watch.reasons())
+        tried.append(describe(stack))
     raise AssertionError(f"spoilt before the fault in {ATTEMPTS} runs: {tried}")
 
 
