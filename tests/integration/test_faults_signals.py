@@ -32,6 +32,7 @@ import pytest
 import websockets
 from pymavlink.dialects.v20 import ardupilotmega as mav2
 
+from slingdrone_server.config import SlingDroneConfig
 from slingdrone_server.core.snapshot import Mode
 from slingdrone_server.core.vehicle import Land
 from slingdrone_server.recording.replay import ReplayOptions, replay_file
@@ -39,7 +40,7 @@ from slingdrone_server.sim.loop import SimWorld
 from tests.integration.replay_cli import ROOT, demo_command
 from tests.integration.test_faults_sim import fault
 from tests.peers.crtp_peer import start_peer
-from tests.peers.hw_stack import grab_config, spoils, unspoilt_run
+from tests.peers.hw_stack import grab_config, paced_config, spoils, unspoilt_run
 from tests.peers.mavlink_peer import MavlinkPeer
 from tests.peers.sim_vehicle import SimVehicle
 
@@ -168,8 +169,12 @@ LINK_SETTINGS = {"mavlink": {"drone.link_timeout_s": 2.5}, "crazyflie": {}}  # 2
 
 
 def serve_config(link: str) -> str:
+    """serve's TOML: the link, ephemeral ports, and the staleness limits real-time flights on
+    this shared machine get in-process too (``hw_stack.paced_config`` at 1×)."""
     drone = "".join(f"{key.removeprefix('drone.')} = {value}\n" for key, value in LINK_SETTINGS[link].items())
-    return f'[drone]\nlink = "{link}"\n{drone}[mocap]\nport = 0\n[feed]\nport = 0\n'
+    safety = paced_config(SlingDroneConfig(), 1.0).safety
+    return (f'[drone]\nlink = "{link}"\n{drone}[mocap]\nport = 0\n[feed]\nport = 0\n'
+            f"[safety]\nmocap_stale_s = {safety.mocap_stale_s!r}\ntelemetry_stale_s = {safety.telemetry_stale_s!r}\n")
 
 
 async def fly_the_sim(sim: SimWorld, mocap_port: int) -> None:
