@@ -28,6 +28,11 @@ span, which a real daemon never spends: that overlap is subtracted. ``*_shadow_t
 subtracts only the shadow's handling of inputs, not its ticks (close to this section's rule
 before 2026-12-17, which took out the shadow's handling of the frame itself): the tail a
 frame waiting behind the shadow's tick adds.
+
+Floor: before the run, :mod:`.viser_floor` sends stamped datagrams from another process to a
+bare viser server that moves one node per datagram, read by the same client: viser's own path
+with no daemon (``viser_floor_ms_*``), and the daemon's figures as ratios of it
+(``mocap_to_viewer_vs_floor_*``).
 """
 
 from __future__ import annotations
@@ -59,10 +64,13 @@ from ..runtime.clock import SimClock
 from ..runtime.daemon import Daemon
 from ..runtime.stack import OutputChoice, SimStack
 from ..sim.loop import SimWorld
+from . import viser_floor
+from .percentile import ms
 
 MAX_SIM_S = 40.0  # a scenario that never finishes its aims still ends
 _SETTLE_S = 0.3  # lets the last tick's viewer messages reach the client before it stops
 _NODE = "/drone"
+FLOOR_S, FLOOR_S_QUICK = 6.0, 1.0  # the bare-viser baseline (viser_floor), before the run
 
 
 class _StampedSim(SimWorld):
@@ -261,10 +269,6 @@ def _us(values_s: list[float], q: float) -> float:
     return round(1e6 * float(np.percentile(values_s, q)), 1) if values_s else math.nan
 
 
-def _ms(values_s: list[float], q: float) -> float:
-    return round(1e3 * float(np.percentile(values_s, q)), 3) if values_s else math.nan
-
-
 def _tick_figures(ticks: list[_Tick]) -> dict[str, Any]:
     aiming = [t for t in ticks if t.mode is Mode.SLINGSHOT]
     full, core = [t.tick_s for t in aiming], [t.shadow_s for t in aiming]
@@ -299,13 +303,13 @@ def _latency_figures(rig: _Rig, client: dict[str, Any]) -> dict[str, Any]:
         ticks_kept.append(t_s - sent_s - overlap_s(*handling, sent_s, t_s))
     to_daemon = [s for s in rig.frames.to_daemon_s if math.isfinite(s)]
     result = {
-        "mocap_to_viewer_ms_p50": _ms(to_viewer, 50), "mocap_to_viewer_ms_p99": _ms(to_viewer, 99),
-        "mocap_to_viewer_ms_p50_shadow_ticks_kept": _ms(ticks_kept, 50),
-        "mocap_to_viewer_ms_p99_shadow_ticks_kept": _ms(ticks_kept, 99),
-        "mocap_to_daemon_ms_p50": _ms(to_daemon, 50), "mocap_to_daemon_ms_p99": _ms(to_daemon, 99),
-        "mocap_to_publish_ms_p50": _ms(to_publish, 50),
-        "publish_to_viewer_ms_p50": _ms(publish_to_viewer, 50),
-        "publish_to_viewer_ms_p99": _ms(publish_to_viewer, 99),
+        "mocap_to_viewer_ms_p50": ms(to_viewer, 50), "mocap_to_viewer_ms_p99": ms(to_viewer, 99),
+        "mocap_to_viewer_ms_p50_shadow_ticks_kept": ms(ticks_kept, 50),
+        "mocap_to_viewer_ms_p99_shadow_ticks_kept": ms(ticks_kept, 99),
+        "mocap_to_daemon_ms_p50": ms(to_daemon, 50), "mocap_to_daemon_ms_p99": ms(to_daemon, 99),
+        "mocap_to_publish_ms_p50": ms(to_publish, 50),
+        "publish_to_viewer_ms_p50": ms(publish_to_viewer, 50),
+        "publish_to_viewer_ms_p99": ms(publish_to_viewer, 99),
         "samples": len(to_viewer), "unmatched_updates": unmatched, "mocap_frames": len(to_daemon),
     }
     result["latency_ratio"] = round(result["mocap_to_viewer_ms_p50"] / result["mocap_to_daemon_ms_p50"], 1)
@@ -314,7 +318,12 @@ def _latency_figures(rig: _Rig, client: dict[str, Any]) -> dict[str, Any]:
 
 def run(quick: bool) -> dict[str, Any]:
     with contextlib.redirect_stdout(sys.stderr):  # viser's banner would spoil `bench --json`
-        return asyncio.run(_measure(aims=1 if quick else 2))
+        floor = asyncio.run(viser_floor.measure(FLOOR_S_QUICK if quick else FLOOR_S))
+        result = asyncio.run(_measure(aims=1 if quick else 2))
+    result.update(floor)
+    result["mocap_to_viewer_vs_floor_p50"] = round(result["mocap_to_viewer_ms_p50"] / floor["viser_floor_ms_p50"], 2)
+    result["mocap_to_viewer_vs_floor_p99"] = round(result["mocap_to_viewer_ms_p99"] / floor["viser_floor_ms_p99"], 2)
+    return result
 
 
 def describe(result: dict[str, Any]) -> list[str]:
@@ -334,4 +343,8 @@ def describe(result: dict[str, Any]) -> list[str]:
         f"p50 {r['publish_to_viewer_ms_p50']} ms, p99 {r['publish_to_viewer_ms_p99']} ms; with the "
         f"shadow's ticks left in: p50 {r['mocap_to_viewer_ms_p50_shadow_ticks_kept']} ms, p99 "
         f"{r['mocap_to_viewer_ms_p99_shadow_ticks_kept']} ms",
+        f"floor (a bare viser server moving one node per datagram from another process, no daemon): p50 "
+        f"{r['viser_floor_ms_p50']} ms, p99 {r['viser_floor_ms_p99']} ms ({r['viser_floor_samples']} of "
+        f"{r['viser_floor_sent']} updates); the daemon's viewer: x{r['mocap_to_viewer_vs_floor_p50']} at p50, "
+        f"x{r['mocap_to_viewer_vs_floor_p99']} at p99",
     ]

@@ -34,5 +34,14 @@ def test_quick_run_measures_ticks_and_latencies_against_their_baselines() -> Non
     assert result["unmatched_updates"] == 0
     assert result["mocap_frames"] > result["ticks"]  # 100 Hz mocap, 30 Hz ticks
     assert result["viewer_frames"] > 0 and result["viewer_bytes"] > 0
+    # the floor (a bare viser server, no daemon) was measured in the same run, on its own stamps
+    for key in ("viser_floor_ms_p50", "viser_floor_ms_p99", "mocap_to_viewer_vs_floor_p50",
+                "mocap_to_viewer_vs_floor_p99"):
+        assert math.isfinite(result[key]) and result[key] > 0, key
+    assert result["viser_floor_ms_p99"] >= result["viser_floor_ms_p50"]
+    assert 0 < result["viser_floor_samples"] <= result["viser_floor_sent"] <= result["viser_floor_received"]
+    assert result["viser_floor_malformed"] == 0
+    assert math.isclose(result["mocap_to_viewer_vs_floor_p99"],
+                        result["mocap_to_viewer_ms_p99"] / result["viser_floor_ms_p99"], abs_tol=0.01)
     lines = daemon.describe(result)
     assert lines and all(isinstance(line, str) and line for line in lines)
