@@ -38,6 +38,7 @@ with no daemon (``viser_floor_ms_*``), and the daemon's figures as ratios of it
 from __future__ import annotations
 
 import asyncio
+import bisect
 import contextlib
 import functools
 import json
@@ -285,8 +286,24 @@ def _tick_figures(ticks: list[_Tick]) -> dict[str, Any]:
     return result
 
 
+def superseded(sent_s: dict[Vec3, float], arrived_s: dict[Vec3, float]) -> list[tuple[float, float]]:
+    """(sent, shown) of each frame whose drone position never reached the client, between the
+    first and the last that did. viser replaces a position still in its buffer with a newer one
+    of the same node, so the operator first saw that frame's drone, or a newer one, when the
+    next position that got through arrived. Its latency runs until then: left out, it would
+    flatter the tail."""
+    received = sorted((sent_s[key], t_s) for key, t_s in arrived_s.items() if key in sent_s)
+    if not received:
+        return []
+    sent_order = [s for s, _ in received]
+    return [(s, received[bisect.bisect_right(sent_order, s)][1])
+            for key, s in sorted(sent_s.items(), key=lambda kv: kv[1])
+            if key not in arrived_s and sent_order[0] < s < sent_order[-1]]
+
+
 def _latency_figures(rig: _Rig, client: dict[str, Any]) -> dict[str, Any]:
-    """Each /drone update the client got, against its frame's datagram and its tick's publish."""
+    """Each /drone update the client got, against its frame's datagram and its tick's publish;
+    a frame whose update was superseded counts until the next update arrived."""
     sent, published = rig.frames.drone_sent_s, rig.daemon.published_s
     starts, ends, is_tick = rig.busy.arrays()
     handling = (starts[~is_tick], ends[~is_tick])
@@ -301,6 +318,10 @@ def _latency_figures(rig: _Rig, client: dict[str, Any]) -> dict[str, Any]:
         to_publish.append(published_s - sent_s - overlap_s(starts, ends, sent_s, published_s))
         publish_to_viewer.append(t_s - published_s - overlap_s(starts, ends, published_s, t_s))
         ticks_kept.append(t_s - sent_s - overlap_s(*handling, sent_s, t_s))
+    late = superseded(sent, {tuple(p): t_s for t_s, *p in client["positions"]})
+    for sent_s, shown_s in late:
+        to_viewer.append(shown_s - sent_s - overlap_s(starts, ends, sent_s, shown_s))
+        ticks_kept.append(shown_s - sent_s - overlap_s(*handling, sent_s, shown_s))
     to_daemon = [s for s in rig.frames.to_daemon_s if math.isfinite(s)]
     result = {
         "mocap_to_viewer_ms_p50": ms(to_viewer, 50), "mocap_to_viewer_ms_p99": ms(to_viewer, 99),
@@ -311,6 +332,7 @@ def _latency_figures(rig: _Rig, client: dict[str, Any]) -> dict[str, Any]:
         "publish_to_viewer_ms_p50": ms(publish_to_viewer, 50),
         "publish_to_viewer_ms_p99": ms(publish_to_viewer, 99),
         "samples": len(to_viewer), "unmatched_updates": unmatched, "mocap_frames": len(to_daemon),
+        "superseded_updates": len(late),
     }
     result["latency_ratio"] = round(result["mocap_to_viewer_ms_p50"] / result["mocap_to_daemon_ms_p50"], 1)
     return result
@@ -336,7 +358,8 @@ def describe(result: dict[str, Any]) -> list[str]:
         f"x{r['tick_ratio']} (p99 x{r['tick_ratio_p99']}); outputs add {r['tick_outputs_us_p50']} us "
         f"(baseline saw the same ticks: {r['baseline_same_ticks']})",
         f"mocap datagram → viewer client /drone update: p50 {r['mocap_to_viewer_ms_p50']} ms, p99 "
-        f"{r['mocap_to_viewer_ms_p99']} ms ({r['samples']} updates, {r['unmatched_updates']} unmatched) "
+        f"{r['mocap_to_viewer_ms_p99']} ms ({r['samples']} updates, {r['unmatched_updates']} unmatched, "
+        f"{r['superseded_updates']} superseded: counted until the next one arrived) "
         f"vs → daemon (datagram in) p50 {r['mocap_to_daemon_ms_p50']} ms, p99 "
         f"{r['mocap_to_daemon_ms_p99']} ms: x{r['latency_ratio']}",
         f"of which datagram → published p50 {r['mocap_to_publish_ms_p50']} ms, published → client "

@@ -124,6 +124,10 @@ class Daemon:
         if wait_for_link:
             await self.sender.flush()
 
+    def tick_due(self, t_s: float) -> bool:
+        """Would ``advance_to(t_s)`` run a tick?"""
+        return self._next_tick_s is None or self._next_tick_s <= t_s
+
     def run_ticks_to(self, t_s: float) -> None:
         """The ticks of ``advance_to`` alone (replay calls it ~120 times per recorded second)."""
         if self._next_tick_s is None:

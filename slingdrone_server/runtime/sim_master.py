@@ -4,7 +4,7 @@ daemon only through its normal edges — real Vicon UDP datagrams to the mocap r
 
 Lockstep: each 10 ms mocap period the master steps physics, sends the datagrams, waits until
 the receiver has taken them (it observes the daemon's datagrams), hands telemetry to the link,
-then advances the daemon's ticks. The pace is the :class:`~.clock.SimClock`'s: ``speed=None``
+then advances the daemon's ticks (paced: half a period after the frame, between frames). The pace is the :class:`~.clock.SimClock`'s: ``speed=None``
 runs as fast as the CPU allows (headless tests, deterministic); a number paces the loop to
 that multiple of wall-clock time (1.0 for the interactive demo).
 
@@ -36,6 +36,7 @@ from .daemon import Daemon
 TAKEOFF_AFTER_S = 0.5  # let mocap and fusion settle before asking for a takeoff
 RECEIVE_TIMEOUT_S = 2.0
 YIELD_EVERY_STEPS = 3  # at max speed, let the viewer/feed tasks run this often
+TICK_AFTER_FRAME_PERIODS = 0.25  # paced: past the frame's send, and a 3.4 ms tick p99 still ends 4 ms early
 
 
 @dataclass(slots=True)
@@ -111,8 +112,19 @@ class SimMaster(NullObserver):
                 self._pushed_to.push_telemetry(tel)
             await self._let_link_drain()
         self._maybe_take_off()
+        await self._between_frames()
         await self.daemon.advance_to(self.now(), wait_for_link=not self.clock.wall_clock)
         self._watch_flight()
+
+    async def _between_frames(self) -> None:
+        """Paced, with a tick due: wait half a mocap period first, so the tick runs in the gap
+        before the next frame. An aiming tick holds the daemon's thread (and the GIL) ~2 ms;
+        right after a frame it holds back viser's send of that frame (bench ``daemon``:
+        datagram → viewer p99 3.2–3.5 → 2.2 ms). Virtual time does not move while it waits,
+        so the ticks, and every stamp, are the same as without it."""
+        if self.clock.speed is None or not self.daemon.tick_due(self.now()):
+            return
+        await self.clock.sleep_until(self.t_s + TICK_AFTER_FRAME_PERIODS / self.sim.config.mocap.rate_hz)
 
     async def _send_mocap(self, sock: socket.socket) -> None:
         datagrams = self.sim.mocap_datagrams(self.t_s)

@@ -29,9 +29,11 @@ def test_quick_run_measures_ticks_and_latencies_against_their_baselines() -> Non
     # received updates that all came from frames this run sent.
     assert result["aims"] == 1 and 0 < result["aim_ticks"] < result["ticks"]
     assert result["baseline_same_ticks"] is True
-    # the viewer moves the drone on every mocap frame (more updates than ticks, ≤ 1 per frame)
+    # the viewer moves the drone on every mocap frame (more updates than ticks, ≤ 1 per frame;
+    # a superseded one counts until the next arrived)
     assert result["ticks"] < result["samples"] <= result["mocap_frames"]
     assert result["unmatched_updates"] == 0
+    assert 0 <= result["superseded_updates"] < result["samples"]
     assert result["mocap_frames"] > result["ticks"]  # 100 Hz mocap, 30 Hz ticks
     assert result["viewer_frames"] > 0 and result["viewer_bytes"] > 0
     # the floor (a bare viser server, no daemon) was measured in the same run, on its own stamps
