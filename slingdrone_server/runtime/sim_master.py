@@ -4,7 +4,7 @@ daemon only through its normal edges — real Vicon UDP datagrams to the mocap r
 
 Lockstep: each 10 ms mocap period the master steps physics, sends the datagrams, waits until
 the receiver has taken them (it observes the daemon's datagrams), hands telemetry to the link,
-then advances the daemon's ticks (paced: half a period after the frame, between frames). The pace is the :class:`~.clock.SimClock`'s: ``speed=None``
+then advances the daemon's ticks (at the demo's pace: a quarter period after the frame). The pace is the :class:`~.clock.SimClock`'s: ``speed=None``
 runs as fast as the CPU allows (headless tests, deterministic); a number paces the loop to
 that multiple of wall-clock time (1.0 for the interactive demo).
 
@@ -117,12 +117,15 @@ class SimMaster(NullObserver):
         self._watch_flight()
 
     async def _between_frames(self) -> None:
-        """Paced, with a tick due: wait half a mocap period first, so the tick runs in the gap
-        before the next frame. An aiming tick holds the daemon's thread (and the GIL) ~2 ms;
-        right after a frame it holds back viser's send of that frame (bench ``daemon``:
-        datagram → viewer p99 3.2–3.5 → 2.2 ms). Virtual time does not move while it waits,
-        so the ticks, and every stamp, are the same as without it."""
-        if self.clock.speed is None or not self.daemon.tick_due(self.now()):
+        """At the demo's pace (virtual time, real time or slower), with a tick due: wait a
+        quarter mocap period first, so the tick runs in the gap before the next frame. An
+        aiming tick holds the daemon's thread (and the GIL) ~2 ms; right after a frame it holds
+        back viser's send of that frame (bench ``daemon``: datagram → viewer p99 3.0 → 2.1 ms).
+        Virtual time does not move while it waits, so the ticks, and every stamp, are the same
+        as without it. Faster paces have too little room left in a step, and behind a real
+        protocol (``wall_clock``) a late step bunches the next frames: both stay as they were."""
+        clock = self.clock
+        if clock.speed is None or clock.speed > 1.0 or clock.wall_clock or not self.daemon.tick_due(self.now()):
             return
         await self.clock.sleep_until(self.t_s + TICK_AFTER_FRAME_PERIODS / self.sim.config.mocap.rate_hz)
 

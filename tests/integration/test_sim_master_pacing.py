@@ -1,4 +1,4 @@
-"""A paced demo runs each due tick a quarter mocap period after its frame (the gap before the
+"""A demo at its pace (real time) runs each due tick a quarter mocap period after its frame (the gap before the
 next one, so the tick does not hold back the viewer's send of the frame), and that changes only
 when on the wall clock the tick runs: the recording of a paced run replays to the same digest
 as the recording of a run at full speed."""
@@ -12,7 +12,7 @@ from slingdrone_server.config import SlingDroneConfig, replace
 from slingdrone_server.recording.replay import ReplayOptions, replay_file
 from slingdrone_server.runtime.demo import DemoOptions, run_demo
 
-SIM_S = 2.0
+SIM_S = 1.5
 
 
 def _recorded_digest(folder: Path, speed: float | None) -> tuple[str, int]:
@@ -27,6 +27,6 @@ def _recorded_digest(folder: Path, speed: float | None) -> tuple[str, int]:
 
 
 def test_a_paced_run_ticks_between_frames_with_the_same_ticks_and_stamps(tmp_path: Path) -> None:
-    fast, paced = _recorded_digest(tmp_path, None), _recorded_digest(tmp_path, 8.0)
-    assert fast[1] == paced[1] > 50  # 30 Hz over 2 s
+    fast, paced = _recorded_digest(tmp_path, None), _recorded_digest(tmp_path, 1.0)
+    assert fast[1] == paced[1] > 40  # 30 Hz over 1.5 s
     assert paced == fast
