@@ -282,18 +282,42 @@ def extpos_jumps(packets: list[ReceivedPacket], limit_m: float) -> list[tuple[in
     return [(i, round(step, 1)) for i, step in steps if step > limit_m]
 
 
+Fault = Callable[[dict[str, Pose]], dict[str, Pose]]
+JUMP_M = 0.6
+
+
+def recording(fault: Fault, jumped_m: list[tuple[float, float, float]]) -> Fault:
+    """``fault``, keeping every drone position it made (the poses that must not reach the vehicle)."""
+    def wrapped(bodies: dict[str, Pose]) -> dict[str, Pose]:
+        before = bodies.get("drone")
+        out = fault(bodies)
+        after = out.get("drone")
+        if after is not None and (before is None or after.position_m != before.position_m):
+            jumped_m.append(after.position_m)
+        return out
+    return wrapped
+
+
+def extpos_from(jumped_m: list[tuple[float, float, float]], packets: list[ReceivedPacket]) -> list[int]:
+    """Indices of the extpos packets that carry one of ``jumped_m`` (to 0.1 mm: the packet's
+    float32, through the Vicon codec's millimetres)."""
+    return [i for i, p in enumerate(packets) if is_extpos(p)
+            and any(math.dist(c.EXT_POSE.unpack(p.data)[1:4], j) < 1e-4 for j in jumped_m)]
+
+
 @fault("tracking flip", "crazyflie", "HOVER", "SLINGSHOT", "PROJECTILE", "SEARCH", "RETURN")
 async def test_a_half_metre_jump_is_gated_in_every_mode_never_sent_as_extpos_and_lands_when_it_stays() -> None:
+    jumped_m: list[tuple[float, float, float]] = []
     async with crazyflie_stack(SPEED) as stack:
         async def jump(_mode: Mode) -> None:
-            stack.sim.emitter.fault = one_frame_jump((0.6, 0.0, 0.0))
+            stack.sim.emitter.fault = recording(one_frame_jump((JUMP_M, 0.0, 0.0)), jumped_m)
         began = await once_in_every_mode(stack, jump)
         assert stack.daemon.last_snapshot is not None
         jumps = stack.daemon.last_snapshot.health.mocap_jumps
         since = len(stack.watch.marks)
-        stack.sim.emitter.fault = lambda b: {**b, "drone": Pose(
-            (b["drone"].position_m[0], b["drone"].position_m[1], b["drone"].position_m[2] + 0.6),
-            b["drone"].orientation)}
+        stack.sim.emitter.fault = recording(lambda b: {**b, "drone": Pose(
+            (b["drone"].position_m[0], b["drone"].position_m[1], b["drone"].position_m[2] + JUMP_M),
+            b["drone"].orientation)}, jumped_m)
         land = await stack.watch.reach(Mode.LANDING, since)
         await stack.peer.wait_for_command(Land, timeout_s=WAIT_S)
         down = await stack.watch.reach(Mode.IDLE, stack.watch.marks.index(land))
@@ -302,12 +326,16 @@ async def test_a_half_metre_jump_is_gated_in_every_mode_never_sent_as_extpos_and
     reasons = stack.watch.reasons()
     assert began == list(CYCLE) and jumps == len(CYCLE), reasons
     assert stack.watch.modes()[:since] == NORMAL, reasons
-    # F2: a gated frame never reaches the vehicle (no extpos steps by the jump); the jump that
+    # F2: a gated frame never reaches the vehicle: no extpos carries a pose the fault made, and
+    # none steps by half the jump (a stall of the loop or link moves the drone ~8 cm between
+    # two extpos, which a 5 cm step check took for a jump: 2 of 7 runs alone); the jump that
     # stayed is accepted with the landing, which the vehicle flies on its own estimate (F13: no
     # extpos until it is down); on the ground it is what extpos tells the vehicle
-    assert extpos_jumps(stack.peer.packets[:down.n_packets], 0.05) == []
+    assert len(jumped_m) > len(CYCLE)  # each mode's frame, then the one that stayed
+    assert extpos_from(jumped_m, stack.peer.packets[:down.n_packets]) == []
+    assert extpos_jumps(stack.peer.packets[:down.n_packets], JUMP_M / 2) == []
     on_ground = next(p for p in stack.peer.packets[down.n_packets:] if is_extpos(p))
-    assert c.EXT_POSE.unpack(on_ground.data)[3] - down.drone_m[2] == pytest.approx(0.6, abs=0.05)
+    assert c.EXT_POSE.unpack(on_ground.data)[3] - down.drone_m[2] == pytest.approx(JUMP_M, abs=0.05)
     # a jump that stays 10 frames: accepted, then land, nothing flown after
     assert land.transition.from_mode is Mode.HOVER and "stayed there 10 frames" in land.transition.reason
     landed_by_hl_land(stack, land)
