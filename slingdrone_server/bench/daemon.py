@@ -41,7 +41,6 @@ import asyncio
 import bisect
 import contextlib
 import functools
-import json
 import math
 import sys
 import time
@@ -66,7 +65,8 @@ from ..runtime.daemon import Daemon
 from ..runtime.stack import OutputChoice, SimStack
 from ..sim.loop import SimWorld
 from . import viser_floor
-from .percentile import ms
+from .percentile import ms, us
+from .viewer_client import ClientProcess
 
 MAX_SIM_S = 40.0  # a scenario that never finishes its aims still ends
 _SETTLE_S = 0.3  # lets the last tick's viewer messages reach the client before it stops
@@ -240,34 +240,19 @@ async def _measure(aims: int) -> dict[str, Any]:
     config = replace(replace(SlingDroneConfig(), "sim.scenario", "grab"), "viewer.port", 0)
     config = replace(config, "mocap.port", 0)  # ephemeral: a running demo or suite may hold 51001
     rig = _Rig(config, aims)
-    child: asyncio.subprocess.Process | None = None
     try:
         await rig.start()
-        child = await asyncio.create_subprocess_exec(
-            sys.executable, "-m", "slingdrone_server.bench.viewer_client", rig.viewer.url, _NODE,
-            stdin=asyncio.subprocess.PIPE, stdout=asyncio.subprocess.PIPE)
-        assert child.stdout is not None
-        ready = await asyncio.wait_for(child.stdout.readline(), 60.0)  # connected, scene replayed
-        if ready.strip() != b"ready":
-            raise RuntimeError(f"the viewer client did not connect to {rig.viewer.url}")
-        wall0_s = time.monotonic()
-        await rig.stack.run(MAX_SIM_S, rig.stop)
-        wall_s = time.monotonic() - wall0_s
-        await asyncio.sleep(_SETTLE_S)
-        out, _ = await asyncio.wait_for(child.communicate(b""), 60.0)  # EOF: report
-        client = json.loads(out.decode().strip().splitlines()[-1])
+        async with ClientProcess(rig.viewer.url, _NODE) as viewer_client:
+            wall0_s = time.monotonic()
+            await rig.stack.run(MAX_SIM_S, rig.stop)
+            wall_s = time.monotonic() - wall0_s
+            await asyncio.sleep(_SETTLE_S)
+            client = await viewer_client.report()
     finally:
-        if child is not None and child.returncode is None:
-            child.kill()  # only on a failure: the client exits by itself on EOF
-            await child.wait()
         await rig.close()
     return {**_tick_figures(rig.daemon.ticks), **_latency_figures(rig, client),
             "sim_time_s": round(rig.stack.master.stats.sim_t_s, 2), "wall_time_s": round(wall_s, 2),
             "aims": aims, "viewer_frames": client["frames"], "viewer_bytes": client["bytes"]}
-
-
-def _us(values_s: list[float], q: float) -> float:
-    return round(1e6 * float(np.percentile(values_s, q)), 1) if values_s else math.nan
 
 
 def _tick_figures(ticks: list[_Tick]) -> dict[str, Any]:
@@ -275,9 +260,9 @@ def _tick_figures(ticks: list[_Tick]) -> dict[str, Any]:
     full, core = [t.tick_s for t in aiming], [t.shadow_s for t in aiming]
     added = [t.tick_s - t.shadow_s for t in aiming]
     result = {
-        "tick_us_p50": _us(full, 50), "tick_us_p99": _us(full, 99),
-        "tick_core_only_us_p50": _us(core, 50), "tick_core_only_us_p99": _us(core, 99),
-        "tick_outputs_us_p50": _us(added, 50),
+        "tick_us_p50": us(full, 50), "tick_us_p99": us(full, 99),
+        "tick_core_only_us_p50": us(core, 50), "tick_core_only_us_p99": us(core, 99),
+        "tick_outputs_us_p50": us(added, 50),
         "aim_ticks": len(aiming), "ticks": len(ticks),
         "baseline_same_ticks": all(t.same for t in ticks),
     }

@@ -5,7 +5,7 @@ subprotocol, prints ``ready`` once the initial scene replay is done, then record
 ``SetPositionMessage`` of NODE, CLOCK_MONOTONIC when its websocket frame arrived (the same
 clock ``time.monotonic()`` reads in the daemon's process) and the position. When its stdin
 closes it prints one JSON line and exits. A process of its own, like a browser: its decoding
-costs neither the daemon's CPU time nor its GIL.
+costs neither the daemon's CPU time nor its GIL. Sections start it with :class:`ClientProcess`.
 
 Server frames are ``<QQ`` (msgpack size, zstd size) + zstd(msgpack) + raw array buffers that
 the msgpack refers to by ``{"__binary_index", "dtype"}``; only the msgpack part is read here
@@ -39,6 +39,42 @@ def frame_messages(frame: bytes) -> list[dict[str, Any]]:
     inner = zstandard.ZstdDecompressor().decompress(frame[start : start + zstd_size], max_output_size=inner_size)
     messages: list[dict[str, Any]] = msgspec.msgpack.decode(inner)["messages"]
     return messages
+
+
+class ClientProcess:
+    """This client in a child process, for a bench section: ``async with`` starts it and waits
+    until it is connected with the scene replayed; ``await report()`` closes its stdin and
+    returns its JSON; leaving the block kills it if it is still running (only on a failure)."""
+
+    def __init__(self, url: str, node: str) -> None:
+        self.url = url
+        self.node = node
+        self._proc: asyncio.subprocess.Process | None = None
+
+    async def __aenter__(self) -> ClientProcess:
+        self._proc = await asyncio.create_subprocess_exec(
+            sys.executable, "-m", "slingdrone_server.bench.viewer_client", self.url, self.node,
+            stdin=asyncio.subprocess.PIPE, stdout=asyncio.subprocess.PIPE)
+        assert self._proc.stdout is not None
+        ready = await asyncio.wait_for(self._proc.stdout.readline(), 60.0)
+        if ready.strip() != b"ready":
+            await self._kill()
+            raise RuntimeError(f"the viewer client did not connect to {self.url}")
+        return self
+
+    async def report(self) -> dict[str, Any]:
+        assert self._proc is not None
+        out, _ = await asyncio.wait_for(self._proc.communicate(b""), 60.0)  # EOF: report
+        result: dict[str, Any] = json.loads(out.decode().strip().splitlines()[-1])
+        return result
+
+    async def __aexit__(self, *exc_info: object) -> None:
+        await self._kill()
+
+    async def _kill(self) -> None:
+        if self._proc is not None and self._proc.returncode is None:
+            self._proc.kill()  # the client exits by itself on EOF
+            await self._proc.wait()
 
 
 async def _record(ws: ClientConnection, node: str, ready: asyncio.Event, out: dict[str, Any]) -> None:

@@ -3,8 +3,8 @@ same websocket client, with no daemon at all.
 
 A sender process (like a mocap system) sends ``mocap_send.STAMP`` (its ``time.monotonic()``,
 the datagram's number) to 127.0.0.1 at 100 Hz. This process receives each datagram on an
-asyncio endpoint and moves one scene node to ``(sent_s, seq, 1.0)`` in one atomic window, the way the viewer moves
-the drone (the fast write, the zero message window). The client
+asyncio endpoint and moves one scene node to ``(sent_s, seq, 1.0)`` in one atomic window, the
+way the viewer moves the drone (the fast write, the zero message window). The client
 (``bench/viewer_client.py``) stamps each ``SetPositionMessage`` as it arrives, so the latency
 is its stamp minus the position's first coordinate. Nothing else runs here: no decode, core,
 tick, shadow or simulator. What is left is viser's thread waking, its msgpack + zstd, the
@@ -26,6 +26,7 @@ import viser
 from ..outputs.viewer.wire import fast_writes, send_at_once, set_position
 from .mocap_send import STAMP
 from .percentile import ms
+from .viewer_client import ClientProcess
 
 NODE = "/floor"
 RATE_HZ = 100.0
@@ -60,32 +61,25 @@ async def measure(seconds: float) -> dict[str, Any]:
     """The floor's p50/p99 over ``seconds`` of 100 Hz datagrams (after the warm-up)."""
     loop = asyncio.get_running_loop()
     server = await loop.run_in_executor(None, lambda: viser.ViserServer(host="127.0.0.1", port=0, verbose=False))
-    child = sender = None
+    sender = None
     try:
         handle = server.scene.add_icosphere(NODE, radius=0.05)
         transport, mover = await loop.create_datagram_endpoint(
             lambda: _Mover(server, handle), local_addr=("127.0.0.1", 0))
         port = transport.get_extra_info("sockname")[1]
-        child = await asyncio.create_subprocess_exec(
-            sys.executable, "-m", "slingdrone_server.bench.viewer_client", f"http://127.0.0.1:{server.get_port()}",
-            NODE, stdin=asyncio.subprocess.PIPE, stdout=asyncio.subprocess.PIPE)
-        assert child.stdout is not None
-        if (await asyncio.wait_for(child.stdout.readline(), 60.0)).strip() != b"ready":
-            raise RuntimeError("the viewer client did not connect to the bare viser server")
-        sender = await asyncio.create_subprocess_exec(
-            sys.executable, "-m", "slingdrone_server.bench.mocap_send", "stamped", str(RATE_HZ),
-            str(WARM_UP_S + seconds), str(port), stdout=asyncio.subprocess.PIPE)
-        sent_out, _ = await asyncio.wait_for(sender.communicate(), WARM_UP_S + seconds + 60.0)
-        await asyncio.sleep(_SETTLE_S)
-        out, _ = await asyncio.wait_for(child.communicate(b""), 60.0)
+        async with ClientProcess(f"http://127.0.0.1:{server.get_port()}", NODE) as viewer_client:
+            sender = await asyncio.create_subprocess_exec(
+                sys.executable, "-m", "slingdrone_server.bench.mocap_send", "stamped", str(RATE_HZ),
+                str(WARM_UP_S + seconds), str(port), stdout=asyncio.subprocess.PIPE)
+            sent_out, _ = await asyncio.wait_for(sender.communicate(), WARM_UP_S + seconds + 60.0)
+            await asyncio.sleep(_SETTLE_S)
+            client = await viewer_client.report()
         transport.close()
     finally:
-        for proc in (child, sender):
-            if proc is not None and proc.returncode is None:
-                proc.kill()  # only on a failure: both exit by themselves
-                await proc.wait()
+        if sender is not None and sender.returncode is None:
+            sender.kill()  # only on a failure: it exits by itself
+            await sender.wait()
         server.stop()
-    client = json.loads(out.decode().strip().splitlines()[-1])
     warm_up = round(WARM_UP_S * RATE_HZ)
     latency_s = [t_s - sent_s for t_s, sent_s, seq, _ in client["positions"] if seq > warm_up]
     return {

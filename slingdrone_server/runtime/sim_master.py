@@ -4,9 +4,10 @@ daemon only through its normal edges — real Vicon UDP datagrams to the mocap r
 
 Lockstep: each 10 ms mocap period the master steps physics, sends the datagrams, waits until
 the receiver has taken them (it observes the daemon's datagrams), hands telemetry to the link,
-then advances the daemon's ticks (at the demo's pace: a quarter period after the frame). The pace is the :class:`~.clock.SimClock`'s: ``speed=None``
-runs as fast as the CPU allows (headless tests, deterministic); a number paces the loop to
-that multiple of wall-clock time (1.0 for the interactive demo).
+then advances the daemon's ticks (at the demo's pace, a quarter period after the frame). The
+pace is the :class:`~.clock.SimClock`'s: ``speed=None`` runs as fast as the CPU allows
+(headless tests, deterministic); a number paces the loop to that multiple of wall-clock time
+(1.0 for the interactive demo).
 
 Behind a real vehicle protocol (a CRTP or MAVLink peer wrapping this sim, reached through
 cflib or pymavlink) two things change: ``push_telemetry=False`` (the vehicle reports over its
@@ -127,7 +128,7 @@ class SimMaster(NullObserver):
         clock = self.clock
         if clock.speed is None or clock.speed > 1.0 or clock.wall_clock or not self.daemon.tick_due(self.now()):
             return
-        await self.clock.sleep_until(self.t_s + TICK_AFTER_FRAME_PERIODS / self.sim.config.mocap.rate_hz)
+        await clock.sleep_until(self.t_s + TICK_AFTER_FRAME_PERIODS / self.sim.config.mocap.rate_hz)
 
     async def _send_mocap(self, sock: socket.socket) -> None:
         datagrams = self.sim.mocap_datagrams(self.t_s)
